@@ -16,9 +16,15 @@
 
 use std::collections::BTreeMap;
 
+mod interaction;
 mod material;
 mod step;
 
+pub use interaction::{
+    AnalyticSurface, ContactControls, ContactFormulation, ContactPair, Coupling, CouplingKind,
+    Friction, Interactions, NormalBehavior, RigidBody, RigidElement, Spring, SpringElement,
+    SpringKind, SpringLaw, SurfaceInteraction,
+};
 pub use material::{Material, MaterialLaw, OgdenTerm};
 pub use step::{
     Amplitude, Boundary, CLoad, DLoad, Op, OutputKind, OutputRequest, StaticParams, Step,
@@ -124,6 +130,8 @@ pub struct Model {
     pub sections: Vec<SolidSection>,
     pub amplitudes: BTreeMap<String, Amplitude>,
     pub steps: Vec<Step>,
+    /// Contact, rigid bodies, couplings and springs.
+    pub interactions: Interactions,
 }
 
 /// A model that is not self-consistent (dangling set, material or amplitude names, …).
@@ -159,10 +167,13 @@ impl Model {
     pub fn element_materials(&self) -> Result<Vec<&Material>, ModelError> {
         let mut mat: Vec<Option<&Material>> = vec![None; self.elements.len()];
         for sec in &self.sections {
-            let set = self.elem_sets.get(&sec.elset).ok_or(ModelError::Undefined {
-                what: "element set",
-                name: sec.elset.clone(),
-            })?;
+            let set = self
+                .elem_sets
+                .get(&sec.elset)
+                .ok_or(ModelError::Undefined {
+                    what: "element set",
+                    name: sec.elset.clone(),
+                })?;
             let m = self
                 .materials
                 .get(&sec.material)
