@@ -1,0 +1,17 @@
+//! Foam characterisation for seatlab: from a lab's uniaxial compression test to a validated
+//! `*HYPERFOAM` material card.
+//!
+//! Pipeline: [`testfile`] reads the test (strain/stress or force/displacement with the specimen
+//! size), [`cycles`] splits it into load/unload cycles and reports hysteresis and CV40 per cycle
+//! (ISO 3386-1 practice: the 4th cycle), `fit` fits HYPERFOAM of order N = 1, 2, 3 to the
+//! cycle's average curve by Levenberg–Marquardt, `stability` checks Drucker stability,
+//! `card` writes `.inp` and TOML cards, `library` holds 12 graded seat foams, `ageing`
+//! scales a foam for hardness loss with use and `virtual_test` builds the ISO 3386-1 block test
+//! as an FE model.
+
+pub mod cycles;
+mod error;
+pub mod lm;
+pub mod testfile;
+
+pub use error::FoamError;
