@@ -11,7 +11,10 @@
 
 pub mod cycles;
 mod error;
+pub mod fit;
 pub mod lm;
+pub mod params;
 pub mod testfile;
+pub mod virtual_test;
 
 pub use error::FoamError;
