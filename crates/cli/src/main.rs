@@ -3,6 +3,8 @@
 
 use clap::{Parser, Subcommand};
 
+mod seat;
+
 #[derive(Parser)]
 #[command(name = "seatlab", version, about = "A virtual seat-comfort laboratory")]
 struct Cli {
@@ -11,9 +13,14 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// The parametric car seat: build its FE model and cross-section pictures.
+    Seat(seat::SeatArgs),
+}
 
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
-    match cli.command {}
+    match cli.command {
+        Command::Seat(a) => seat::run(a),
+    }
 }

@@ -1,0 +1,110 @@
+//! `seatlab seat …`: build the parametric seat's FE model and its pictures.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use clap::{Args, Subcommand};
+use seatlab_seat::{Density, SeatModel, SeatSpec};
+
+#[derive(Args)]
+pub struct SeatArgs {
+    #[command(subcommand)]
+    cmd: SeatCmd,
+}
+
+#[derive(Subcommand)]
+enum SeatCmd {
+    /// Mesh a seat (the built-in default seat when no TOML is given) and write DIR/seat.inp,
+    /// DIR/quality.txt, DIR/seat.json and DIR/sections.png + .svg.
+    Build(BuildArgs),
+    /// Print the built-in default seat as TOML (a starting point for your own seat file).
+    Default,
+}
+
+#[derive(Args)]
+struct BuildArgs {
+    /// Seat description (TOML); the default seat when omitted.
+    seat: Option<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Mesh density: coarse, default or fine.
+    #[arg(long, default_value = "default")]
+    density: Density,
+    /// A second seat whose cross-sections are overlaid on the pictures.
+    #[arg(long)]
+    compare: Option<PathBuf>,
+}
+
+fn read_spec(path: Option<&Path>) -> anyhow::Result<SeatSpec> {
+    Ok(match path {
+        Some(p) => seatlab_seat::load::read(p)?,
+        None => SeatSpec::default(),
+    })
+}
+
+fn label(path: Option<&Path>) -> String {
+    path.map_or("default seat".into(), |p| p.display().to_string())
+}
+
+pub fn run(args: SeatArgs) -> anyhow::Result<()> {
+    match args.cmd {
+        SeatCmd::Build(a) => build(a),
+        SeatCmd::Default => {
+            print!("{}", toml::to_string(&SeatSpec::default())?);
+            Ok(())
+        }
+    }
+}
+
+fn build(a: BuildArgs) -> anyhow::Result<()> {
+    let spec = read_spec(a.seat.as_deref())?;
+    let seat: SeatModel = seatlab_seat::build(&spec, a.density)?;
+    let other = match &a.compare {
+        Some(p) => Some(seatlab_seat::build(&read_spec(Some(p))?, a.density)?),
+        None => None,
+    };
+    let dir = &a.output;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let deck = seatlab_io::write_inp(&seat.model)?;
+    write(&dir.join("seat.inp"), &deck)?;
+    write(&dir.join("quality.txt"), &seat.quality.to_string())?;
+    let summary = serde_json::json!({
+        "spec": spec,
+        "density": a.density,
+        "nodes": seat.model.nodes.len(),
+        "elements": seat.model.elements.len(),
+        "frame": seat.frame,
+        "quality": seat.quality,
+    });
+    write(
+        &dir.join("seat.json"),
+        &serde_json::to_string_pretty(&summary)?,
+    )?;
+    let panels = seatlab_seat::sections::panels(&seat);
+    let others = other.as_ref().map(seatlab_seat::sections::panels);
+    let names = (label(a.seat.as_deref()), label(a.compare.as_deref()));
+    seatlab_seat::plot::write_sections(
+        &dir.join("sections"),
+        &panels,
+        others.as_deref(),
+        (&names.0, &names.1),
+    )?;
+    println!(
+        "seat: {} nodes, {} Hex8 elements ({:?} density); min scaled Jacobian {:.3}, max aspect ratio {:.2}",
+        seat.model.nodes.len(),
+        seat.model.elements.len(),
+        a.density,
+        seat.quality.all.min_scaled_jacobian,
+        seat.quality.all.max_aspect_ratio
+    );
+    println!(
+        "wrote {}/{{seat.inp, quality.txt, seat.json, sections.png, sections.svg}}",
+        dir.display()
+    );
+    Ok(())
+}
+
+fn write(path: &Path, text: &str) -> anyhow::Result<()> {
+    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+}
