@@ -2,7 +2,13 @@
 //! results out.
 //!
 //! - [`inp`]: Abaqus `.inp` reader ([`read_inp`]) and writer ([`write_inp`]).
+//! - [`vtu`]: VTU frames and `.pvd` collections for ParaView (generic point/cell fields).
+//! - [`history`]: `history.csv`, one row per converged increment (layout in its docs).
+//! - [`ccx`]: CalculiX `.dat` tables and reference CSV tables for cross-checks.
 
+pub mod ccx;
+pub mod history;
 pub mod inp;
+pub mod vtu;
 
 pub use inp::{InpError, WriteError, read_inp, read_inp_str, write_inp};
