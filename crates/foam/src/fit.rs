@@ -4,15 +4,16 @@
 //! min Σₖ (P(εₖ)/Pₖ − 1)², over the points of the curve with εₖ ≥ `fit_from` and Pₖ > 0.
 //! With one shared ν the model stress is linear in μᵢ (see [`crate::params`]), so the fit is
 //! separable (variable projection, Golub & Pereyra 1973): for given (α, ν) the μᵢ solve a linear
-//! least-squares problem with the sign constraint μᵢαᵢ > 0 that `seatlab-materials` requires
-//! (solved exactly by enumerating active sets, N ≤ 3), and Levenberg–Marquardt ([`crate::lm`])
+//! least-squares problem under the sign rule of the law's parameter validation (today
+//! `seatlab-materials` requires μᵢαᵢ > 0), solved exactly by enumerating active sets (N ≤ 3), and Levenberg–Marquardt ([`crate::lm`])
 //! moves (α, ν) inside bounds |αᵢ| ≤ 40, 0 ≤ ν ≤ 0.45 (ν fitted) from a grid of starting points
 //! αᵢ ∈ {−4, −2, 2, 5, 10, 20}, ν ∈ {0, 0.15, 0.3}. The best local minimum is returned.
 
 use crate::FoamError;
 use crate::cycles::Curve;
 use crate::lm::{self, LmParams};
-use crate::params::{FoamParams, compression_stress};
+use crate::params::FoamParams;
+use seatlab_materials::homogeneous;
 
 /// The Poisson ratio: given (the thesis uses ν = 0) or fitted with the other parameters.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -141,7 +142,7 @@ pub fn fit(curve: &Curve, order: usize, opt: &FitOptions) -> Result<Fit, FoamErr
     let (c, r) =
         project(&e, &d, &alpha, nu).ok_or_else(|| ferr("degenerate final parameters".into()))?;
     let params = FoamParams {
-        mu: c.iter().zip(&alpha).map(|(c, a)| c.copysign(*a)).collect(),
+        mu: c,
         alpha,
         nu: vec![nu; order],
     };
@@ -186,24 +187,36 @@ fn starts(order: usize, fit_nu: bool) -> Vec<Vec<f64>> {
     }
 }
 
-/// For fixed (α, ν): the magnitudes cᵢ = |μᵢ| ≥ 0 minimising Σₖ (Σᵢ cᵢ Bᵢₖ/dₖ − 1)², where Bᵢₖ is
-/// the stress of term i alone with μᵢ = sign αᵢ; returns c and the relative residuals.
+/// For fixed (α, ν): the coefficients cᵢ minimising Σₖ (Σᵢ cᵢ Bᵢₖ/dₖ − 1)², where Bᵢₖ is the
+/// stress of term i alone with μᵢ = sᵢ. The sign sᵢ and whether cᵢ is constrained to ≥ 0 follow
+/// the law's own parameter validation: a sign the law rejects for this αᵢ is excluded (today
+/// `seatlab-materials` requires μᵢαᵢ > 0). Returns μᵢ = cᵢsᵢ and the relative residuals.
 fn project(e: &[f64], d: &[f64], alpha: &[f64], nu: f64) -> Option<(Vec<f64>, Vec<f64>)> {
     let n = alpha.len();
-    let mut a = Vec::with_capacity(n); // a[i][k] = B_ik / d_k
-    for &al in alpha {
-        let unit = FoamParams {
-            mu: vec![1.0f64.copysign(al)],
+    let strains: Vec<f64> = e.iter().map(|e| -e).collect();
+    let valid = |mu: f64, al: f64| {
+        FoamParams {
+            mu: vec![mu],
             alpha: vec![al],
             nu: vec![nu],
+        }
+        .law()
+        .ok()
+    };
+    let mut a = Vec::with_capacity(n); // a[i][k] = B_ik / d_k
+    let mut sign = Vec::with_capacity(n);
+    let mut free = Vec::with_capacity(n);
+    for &al in alpha {
+        let (plus, minus) = (valid(1.0, al), valid(-1.0, al));
+        free.push(plus.is_some() && minus.is_some());
+        let (s, law) = match (plus, minus) {
+            (Some(l), _) => (1.0, l),
+            (None, Some(l)) => (-1.0, l),
+            (None, None) => return None,
         };
-        let law = unit.law().ok()?;
-        let col: Option<Vec<f64>> = e
-            .iter()
-            .zip(d)
-            .map(|(&e, &d)| compression_stress(&law, nu, e).ok().map(|s| s / d))
-            .collect();
-        let col = col?;
+        sign.push(s);
+        let col = homogeneous::uniaxial_nominal_curve(&law, &strains).ok()?;
+        let col: Vec<f64> = col.iter().zip(d).map(|(t, d)| -t / d).collect();
         if !col.iter().all(|v| v.is_finite()) {
             return None;
         }
@@ -218,7 +231,7 @@ fn project(e: &[f64], d: &[f64], alpha: &[f64], nu: f64) -> Option<(Vec<f64>, Ve
             .collect();
         let b: Vec<f64> = idx.iter().map(|&i| a[i].iter().sum()).collect();
         let Some(x) = lm::solve(m, b) else { continue };
-        if x.iter().any(|&v| v < 0.0) {
+        if idx.iter().zip(&x).any(|(&i, &v)| v < 0.0 && !free[i]) {
             continue;
         }
         let mut c = vec![0.0; n];
@@ -231,13 +244,18 @@ fn project(e: &[f64], d: &[f64], alpha: &[f64], nu: f64) -> Option<(Vec<f64>, Ve
         }
     }
     let (_, mut c) = best?;
-    // μᵢαᵢ > 0 is required: a term the data do not want keeps a negligible modulus.
-    let floor = 1e-9 * c.iter().fold(0.0f64, |m, v| m.max(*v));
-    c.iter_mut().for_each(|v| *v = v.max(floor));
+    // A term the data do not want keeps a negligible modulus, so that the card stays of order N
+    // and valid for the law (μᵢ = 0 is not admissible).
+    let floor = 1e-9 * c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    c.iter_mut().for_each(|v| {
+        if v.abs() < floor {
+            *v = floor
+        }
+    });
     let r = (0..e.len())
         .map(|k| (0..n).map(|i| c[i] * a[i][k]).sum::<f64>() - 1.0)
         .collect();
-    Some((c, r))
+    Some((c.iter().zip(&sign).map(|(c, s)| c * s).collect(), r))
 }
 
 fn dot(x: &[f64], y: &[f64]) -> f64 {

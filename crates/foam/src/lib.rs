@@ -14,6 +14,7 @@ mod error;
 pub mod fit;
 pub mod lm;
 pub mod params;
+pub mod stability;
 pub mod testfile;
 pub mod virtual_test;
 

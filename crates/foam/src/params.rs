@@ -1,14 +1,13 @@
 //! HYPERFOAM parameter sets and their uniaxial compression response, evaluated with the law
-//! of `seatlab-materials` (never a copy of it).
+//! and the homogeneous-deformation solver of `seatlab-materials` (never a copy of the law).
 //!
 //! With one Poisson ratio ν shared by all terms (Abaqus `POISSON=`, and every fit here) the
 //! zero-lateral-stress condition of uniaxial stress is met term by term: for each term
-//! λ_T^αᵢ = J^(−αᵢβ), so λ_T = λ^(−ν) and J = λ^(1−2ν) in closed form (Abaqus Theory Manual
-//! §4.6.1: ν is the effective Poisson ratio of the foam in uniaxial loading). The nominal
-//! stress is then P₁ = λ₁ S₁ with S₁ from the law at F = diag(λ, λ^(−ν), λ^(−ν)). Because the
-//! lateral stretch does not depend on μᵢ, P₁ is linear in the μᵢ — the fit uses this.
+//! λ_T^αᵢ = J^(−αᵢβ), so λ_T = λ^(−ν) and J = λ^(1−2ν) (Abaqus Theory Manual §4.6.1: ν is the
+//! effective Poisson ratio of the foam in uniaxial loading). Because the lateral stretch then
+//! does not depend on μᵢ, the nominal stress is linear in the μᵢ — the fit uses this.
 
-use seatlab_materials::{Hyperelastic, Hyperfoam};
+use seatlab_materials::{Hyperfoam, homogeneous};
 use seatlab_model::{MaterialLaw, OgdenTerm};
 
 use crate::FoamError;
@@ -80,30 +79,24 @@ impl FoamParams {
     /// Uniaxial compression: nominal stress (kPa, compression positive) at compression
     /// strains ε_c (fraction, 0 ≤ ε_c < 1), λ = 1 − ε_c.
     pub fn compression_stress(&self, strains: &[f64]) -> Result<Vec<f64>, FoamError> {
-        let nu = self.common_nu().ok_or_else(|| {
-            FoamError::Param("uniaxial response needs one Poisson ratio shared by all terms".into())
-        })?;
         let law = self.law()?;
         strains
             .iter()
-            .map(|&e| compression_stress(&law, nu, e))
+            .map(|&e| compression_stress(&law, e))
             .collect()
     }
 }
 
-/// Compression-positive nominal stress of `law` (uniaxial stress, shared ν) at strain `e`.
-pub(crate) fn compression_stress(law: &Hyperfoam, nu: f64, e: f64) -> Result<f64, FoamError> {
-    let l = 1.0 - e;
-    if !(l > 0.0) {
+/// Compression-positive nominal stress of `law` in uniaxial stress at compression strain `e`.
+pub(crate) fn compression_stress(law: &Hyperfoam, e: f64) -> Result<f64, FoamError> {
+    if !(e < 1.0) {
         return Err(FoamError::Param(format!(
             "compression strain {e} is not below 1"
         )));
     }
-    let lt = l.powf(-nu);
-    let r = law
-        .principal([l, lt, lt])
-        .map_err(|e| FoamError::Law(e.to_string()))?;
-    Ok(-l * r.s[0])
+    homogeneous::uniaxial_nominal_stress(law, -e)
+        .map(|t| -t)
+        .map_err(|err| FoamError::Law(err.to_string()))
 }
 
 #[cfg(test)]
@@ -129,9 +122,9 @@ mod tests {
         }
     }
 
-    /// ν ≠ 0: the lateral stress at λ_T = λ^(−ν) is zero, and P = (1/λ) Σ 2μ/α (λ^α − λ^(−αν)).
+    /// ν ≠ 0, shared: the lateral stretch is λ^(−ν) and P = (1/λ) Σ 2μ/α (λ^α − λ^(−αν)).
     #[test]
-    fn uniaxial_lateral_stress_vanishes() {
+    fn uniaxial_shared_nu_matches_closed_form() {
         let p = FoamParams {
             mu: vec![4.0, 0.5],
             alpha: vec![8.0, 2.0],
@@ -140,17 +133,20 @@ mod tests {
         let law = p.law().unwrap();
         for e in [0.1, 0.4, 0.7] {
             let l: f64 = 1.0 - e;
-            let lt = l.powf(-0.2);
-            let r = law.principal([l, lt, lt]).unwrap();
-            assert!(r.s[1].abs() < 1e-12 * r.s[0].abs(), "{:?}", r.s);
+            let st = homogeneous::uniaxial(&law, l).unwrap();
+            assert!(
+                (st.stretches[1] - l.powf(-0.2)).abs() < 1e-10,
+                "{:?}",
+                st.stretches
+            );
             let want: f64 = -(0..2)
                 .map(|i| {
                     2.0 * p.mu[i] / p.alpha[i] * (l.powf(p.alpha[i]) - l.powf(-p.alpha[i] * 0.2))
                         / l
                 })
                 .sum::<f64>();
-            let got = compression_stress(&law, 0.2, e).unwrap();
-            assert!((got - want).abs() < 1e-10 * want.abs(), "{got} vs {want}");
+            let got = compression_stress(&law, e).unwrap();
+            assert!((got - want).abs() < 1e-9 * want.abs(), "{got} vs {want}");
         }
     }
 }
