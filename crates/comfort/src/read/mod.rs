@@ -127,7 +127,8 @@ impl Default for ReadOptions {
 }
 
 /// Guesses the layout from the first lines: Tekscan keys (`ROW_SPACING`, `SENSEL_AREA`,
-/// `DATA_TYPE`, `ASCII_DATA`, `SENSOR_TYPE`), XSENSOR labels (`Sensels`, `Sensor`), else a matrix.
+/// `DATA_TYPE`, `ASCII_DATA`, `SENSOR_TYPE`, `COLS`, `START_FRAME`, …), XSENSOR labels (`Sensels`,
+/// `Sensor`), whichever comes first; else a matrix.
 pub fn detect(text: &str) -> Format {
     for line in text.lines().take(200) {
         let l = line
@@ -147,6 +148,13 @@ pub fn detect(text: &str) -> Format {
                 | "DATA_TYPE"
                 | "ASCII_DATA"
                 | "SENSOR_TYPE"
+                | "COLS"
+                | "START_FRAME"
+                | "END_FRAME"
+                | "NOISE_THRESHOLD"
+                | "SECONDS_PER_FRAME"
+                | "MAP_VERSION"
+                | "HW_TYPE"
         ) {
             return Format::Tekscan;
         }
@@ -215,17 +223,26 @@ pub(crate) fn parse_row(
     unit: PressureUnit,
     out: &mut Vec<f64>,
 ) -> Result<(), ReadError> {
-    if line.fields.len() != cols {
+    // one empty field past the last column is a trailing separator, not a cell
+    let n = match line.fields.len() {
+        k if k == cols + 1 && line.fields[cols].text.is_empty() && !line.fields[cols].quoted => {
+            cols
+        }
+        k => k,
+    };
+    if n != cols {
         return Err(ReadError::at(
             line.number,
-            line.fields.get(cols).map_or(0, |f| f.column),
+            line.fields
+                .get(cols)
+                .map_or(line.raw.chars().count() + 1, |f| f.column),
             format!(
                 "expected {cols} values in this row, found {}",
                 line.fields.len()
             ),
         ));
     }
-    for f in &line.fields {
+    for f in &line.fields[..cols] {
         match text::parse_cell(f, line.sep, line.number)? {
             Some(v) => out.push(unit.to_kpa(check_pressure(v, line.number, f.column)?)),
             None => out.push(f64::NAN),

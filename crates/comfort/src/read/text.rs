@@ -145,7 +145,12 @@ pub fn split_fields(raw: &str, sep: Option<char>) -> Vec<Field> {
         }
         i += 1; // the separator
         if sep.is_some() && i >= chars.len() {
-            // trailing separator: no empty last field (common in exports)
+            // a trailing separator ends an empty last field (a blank cell, or a trailing comma)
+            out.push(Field {
+                text: String::new(),
+                quoted: false,
+                column: i + 1,
+            });
             break;
         }
     }
@@ -297,6 +302,7 @@ mod tests {
         assert_eq!(l.sep, Some(','));
         let t: Vec<&str> = l.fields.iter().map(|f| f.text.as_str()).collect();
         assert_eq!(t, ["0,13", "1.5", "", "a \"b\""]);
+        assert_eq!(lines("1,2,")[0].fields.len(), 3);
         assert_eq!(parse_number(&l.fields[0], l.sep, 1).unwrap(), 0.13);
         let l = &lines("0,5;1,25;2")[0];
         assert_eq!(l.sep, Some(';'));
