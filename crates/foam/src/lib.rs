@@ -9,9 +9,13 @@
 //! scales a foam for hardness loss with use and `virtual_test` builds the ISO 3386-1 block test
 //! as an FE model.
 
+pub mod ageing;
+pub mod card;
+pub mod characterise;
 pub mod cycles;
 mod error;
 pub mod fit;
+pub mod library;
 pub mod lm;
 pub mod params;
 pub mod stability;
