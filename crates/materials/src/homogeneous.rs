@@ -174,6 +174,54 @@ pub fn is_drucker_stable<L: Hyperelastic + ?Sized>(
     Ok(nalgebra::Cholesky::new(0.5 * (d + d.transpose())).is_some())
 }
 
+/// A homogeneous test of [`response`]: the loaded stretch is the argument, the rest follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// [`uniaxial`]: λ₁ = λ, σ₂ = σ₃ = 0.
+    Uniaxial,
+    /// [`equibiaxial`]: λ₁ = λ₂ = λ, σ₃ = 0.
+    Equibiaxial,
+    /// [`planar`]: λ₁ = λ, λ₂ = 1, σ₃ = 0.
+    Planar,
+    /// [`volumetric`]: λ₁ = λ₂ = λ₃ = λ.
+    Volumetric,
+}
+
+/// The state of a homogeneous test at the loaded stretch λ.
+pub fn response<L: Hyperelastic + ?Sized>(
+    law: &L,
+    mode: Mode,
+    stretch: f64,
+) -> Result<State, MaterialError> {
+    match mode {
+        Mode::Uniaxial => uniaxial(law, stretch),
+        Mode::Equibiaxial => equibiaxial(law, stretch),
+        Mode::Planar => planar(law, stretch),
+        Mode::Volumetric => volumetric(law, stretch),
+    }
+}
+
+/// First nominal strain ε = λ − 1 on the path 0 → `max_strain` (either sign), sampled at
+/// `steps` equal intervals, at which the state of the test is not Drucker-stable
+/// ([`is_drucker_stable`]); `None` if every sample is stable. This is the check Abaqus runs on
+/// a fitted hyperelastic material (Abaqus Analysis User's Manual §22.5.1: tension up to
+/// ε = 10, compression down to ε = −0.9 by default).
+pub fn drucker_limit<L: Hyperelastic + ?Sized>(
+    law: &L,
+    mode: Mode,
+    max_strain: f64,
+    steps: usize,
+) -> Result<Option<f64>, MaterialError> {
+    for k in 1..=steps.max(1) {
+        let e = max_strain * k as f64 / steps.max(1) as f64;
+        let s = response(law, mode, check_stretch(1.0 + e)?)?;
+        if !is_drucker_stable(law, s.stretches)? {
+            return Ok(Some(e));
+        }
+    }
+    Ok(None)
+}
+
 /// Solves for the free stretch x (entries `free` of `build(x)`) with zero stress there.
 ///
 /// Residual R(x) = S_f (f = free\[0\]); Newton in y = ln x with

@@ -15,7 +15,9 @@
 //! Units: μᵢ in stress units; αᵢ, νᵢ dimensionless.
 
 use crate::spectral::{self, PAIRS, Spectral, divided_power};
-use crate::{Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response};
+use crate::{
+    Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response, Stress,
+};
 use seatlab_model::OgdenTerm;
 
 const LAW: &str = "HYPERFOAM";
@@ -140,6 +142,10 @@ impl Hyperfoam {
 impl Hyperelastic for Hyperfoam {
     fn evaluate(&self, f: &Matrix3<f64>) -> Result<Response, MaterialError> {
         spectral::evaluate(f, |c, j| self.spectral(c, j))
+    }
+
+    fn stress(&self, f: &Matrix3<f64>) -> Result<Stress, MaterialError> {
+        spectral::stress(f, |c, j| self.spectral(c, j))
     }
 
     fn principal(&self, stretches: [f64; 3]) -> Result<PrincipalResponse, MaterialError> {

@@ -46,6 +46,7 @@ pub use ogden::Ogden;
 pub use st_venant_kirchhoff::StVenantKirchhoff;
 pub use tensor::{
     VOIGT, cauchy_stress, from_voigt, green_lagrange, kirchhoff_stress, lame, to_voigt,
+    to_voigt_strain,
 };
 
 pub use nalgebra::{Matrix3, Matrix6, Vector6};

@@ -17,7 +17,9 @@
 //! Convention: D₁ > 0 is required (no incompressible limit); a zero Dₖ for k ≥ 2 omits that term.
 
 use crate::spectral::{self, PAIRS, Spectral, divided_power};
-use crate::{Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response};
+use crate::{
+    Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response, Stress,
+};
 use seatlab_model::OgdenTerm;
 
 const LAW: &str = "OGDEN";
@@ -138,6 +140,10 @@ impl Ogden {
 impl Hyperelastic for Ogden {
     fn evaluate(&self, f: &Matrix3<f64>) -> Result<Response, MaterialError> {
         spectral::evaluate(f, |c, j| self.spectral(c, j))
+    }
+
+    fn stress(&self, f: &Matrix3<f64>) -> Result<Stress, MaterialError> {
+        spectral::stress(f, |c, j| self.spectral(c, j))
     }
 
     fn principal(&self, stretches: [f64; 3]) -> Result<PrincipalResponse, MaterialError> {

@@ -21,7 +21,7 @@
 //! tangent is exact at equal and at nearly equal stretches, with no perturbation.
 
 use crate::tensor::sym_dyad;
-use crate::{MaterialError, PrincipalResponse, Response, jacobian};
+use crate::{MaterialError, PrincipalResponse, Response, Stress, jacobian};
 use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector3};
 
 /// Principal pairs (a, b), a < b, in the order used by [`Spectral::g`].
@@ -86,21 +86,38 @@ pub(crate) fn divided_power(x: f64, y: f64, p: f64) -> f64 {
     }
 }
 
-/// Evaluates a spectral law at **F**: J check, eigen-decomposition of **C**, assembly of **S**, ℂ.
-pub(crate) fn evaluate(
+/// J check and eigen-decomposition **C** = Σ c_a **N**_a⊗**N**_a, then the law in principal space.
+fn decompose(
     f: &Matrix3<f64>,
     law: impl Fn(&[f64; 3], f64) -> Spectral,
-) -> Result<Response, MaterialError> {
+) -> Result<(Spectral, [Vector3<f64>; 3]), MaterialError> {
     let j = jacobian(f)?;
     let eig = SymmetricEigen::new(f.transpose() * f);
     let c = [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]];
     let sp = checked(law(&c, j), &c)?;
-    let n: [Vector3<f64>; 3] = [0, 1, 2].map(|a| eig.eigenvectors.column(a).into_owned());
-    let p = [0, 1, 2].map(|a| sym_dyad(&n[a], &n[a]));
+    Ok((
+        sp,
+        [0, 1, 2].map(|a| eig.eigenvectors.column(a).into_owned()),
+    ))
+}
+
+fn assemble_stress(sp: &Spectral, n: &[Vector3<f64>; 3]) -> Matrix3<f64> {
     let mut s = Matrix3::zeros();
-    let mut tangent = Matrix6::zeros();
     for a in 0..3 {
         s += sp.s[a] * n[a] * n[a].transpose();
+    }
+    s
+}
+
+/// W, **S** and ℂ of a spectral law at **F**.
+pub(crate) fn evaluate(
+    f: &Matrix3<f64>,
+    law: impl Fn(&[f64; 3], f64) -> Spectral,
+) -> Result<Response, MaterialError> {
+    let (sp, n) = decompose(f, law)?;
+    let p = [0, 1, 2].map(|a| sym_dyad(&n[a], &n[a]));
+    let mut tangent = Matrix6::zeros();
+    for a in 0..3 {
         for b in 0..3 {
             tangent += sp.m[(a, b)] * p[a] * p[b].transpose();
         }
@@ -111,8 +128,20 @@ pub(crate) fn evaluate(
     }
     Ok(Response {
         w: sp.w,
-        s,
+        s: assemble_stress(&sp, &n),
         tangent,
+    })
+}
+
+/// W and **S** of a spectral law at **F** (no tangent assembly).
+pub(crate) fn stress(
+    f: &Matrix3<f64>,
+    law: impl Fn(&[f64; 3], f64) -> Spectral,
+) -> Result<Stress, MaterialError> {
+    let (sp, n) = decompose(f, law)?;
+    Ok(Stress {
+        w: sp.w,
+        s: assemble_stress(&sp, &n),
     })
 }
 

@@ -15,6 +15,16 @@ pub fn to_voigt(a: &Matrix3<f64>) -> Vector6<f64> {
     })
 }
 
+/// Symmetric strain tensor → Voigt 6-vector with engineering shears
+/// (E₁₁, E₂₂, E₃₃, 2E₁₂, 2E₂₃, 2E₁₃): the vector ℂ acts on (dS = ℂ · dE).
+pub fn to_voigt_strain(e: &Matrix3<f64>) -> Vector6<f64> {
+    let mut v = to_voigt(e);
+    for k in 3..6 {
+        v[k] *= 2.0;
+    }
+    v
+}
+
 /// Voigt 6-vector of tensor components → symmetric tensor.
 pub fn from_voigt(v: &Vector6<f64>) -> Matrix3<f64> {
     let mut a = Matrix3::zeros();

@@ -8,7 +8,7 @@ use common::*;
 use nalgebra::SymmetricEigen;
 use seatlab_materials::{
     Hyperelastic, Kinematics, LinearElastic, MaterialError, Matrix3, Matrix6, StVenantKirchhoff,
-    VOIGT, cauchy_stress, green_lagrange, to_voigt,
+    VOIGT, cauchy_stress, green_lagrange, to_voigt, to_voigt_strain,
 };
 
 /// The strain variable X (E for finite strain, ε for small strain) of F.
@@ -170,6 +170,16 @@ fn check_principal_path<L: Hyperelastic>(law: &L) {
     }
 }
 
+fn check_stress_path<L: Hyperelastic>(law: &L) {
+    for (name, f) in points() {
+        let (a, b) = (law.evaluate(&f).unwrap(), law.stress(&f).unwrap());
+        assert!(
+            a.w == b.w && a.s == b.s,
+            "{name}: stress() differs from evaluate()"
+        );
+    }
+}
+
 fn check_inversion<L: Hyperelastic>(law: &L) {
     if law.kinematics() == Kinematics::Small {
         return; // linear kinematics: no inversion
@@ -207,6 +217,10 @@ macro_rules! law_checks {
                 check_principal_path(&$law);
             }
             #[test]
+            fn stress_only_path_matches_full_evaluation() {
+                check_stress_path(&$law);
+            }
+            #[test]
             fn inversion_is_an_error() {
                 check_inversion(&$law);
             }
@@ -229,3 +243,25 @@ law_checks!(
     LinearElastic::new(1000.0, 0.3).unwrap(),
     1e-7
 );
+
+/// The documented Voigt convention end to end, as an element kernel uses it:
+/// S(F + dF) − S(F) = ℂ · to_voigt_strain(E(F + dF) − E(F)) + O(|dF|²).
+#[test]
+fn tangent_acts_on_engineering_shear_strain_vector() {
+    let mut rng = Rng::new(21);
+    let law = foam_n3_mixed();
+    let f = Matrix3::identity() + 0.3 * rng.matrix();
+    let df = rng.matrix();
+    let r = law.evaluate(&f).unwrap();
+    let err = |h: f64| {
+        let g = f + h * df;
+        let ds = to_voigt(&(law.evaluate(&g).unwrap().s - r.s));
+        let de = to_voigt_strain(&(green_lagrange(&g) - green_lagrange(&f)));
+        max_abs((ds - r.tangent * de).iter()) / max_abs((r.tangent * de).iter())
+    };
+    let (e1, e2) = (err(1e-3), err(1e-4));
+    assert!(
+        e1 < 1e-2 && e1 / e2 > 7.0,
+        "not second order: {e1:e}, {e2:e}"
+    );
+}

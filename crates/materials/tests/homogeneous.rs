@@ -7,8 +7,8 @@ mod common;
 
 use common::*;
 use seatlab_materials::homogeneous::{
-    equibiaxial, is_drucker_stable, log_tangent, planar, principal_state, uniaxial,
-    uniaxial_nominal_curve, uniaxial_nominal_stress, volumetric,
+    Mode, drucker_limit, equibiaxial, is_drucker_stable, log_tangent, planar, principal_state,
+    uniaxial, uniaxial_nominal_curve, uniaxial_nominal_stress, volumetric,
 };
 use seatlab_materials::{Hyperelastic, Hyperfoam, LinearElastic, StVenantKirchhoff, lame};
 
@@ -179,4 +179,39 @@ fn drucker_stability_of_st_venant_kirchhoff_has_the_closed_form_limit() {
     let d11: f64 = FOAM.iter().map(|&(mu, a)| 2.0 * mu * 0.3_f64.powf(a)).sum();
     assert!((d[(0, 0)] - d11).abs() <= 1e-12 * d11 && d[(0, 1)].abs() <= 1e-15);
     assert!(is_drucker_stable(&foam_n2_nu0(), [0.3, 1.0, 1.0]).unwrap());
+}
+
+#[test]
+fn drucker_limit_of_a_softening_foam_has_the_closed_form_value() {
+    // ν = 0, terms (0.01, 2), (−0.004, 4): separable, λ_T = 1 in uniaxial stress, and
+    // D₁₁ = Σ 2μᵢ λ^αᵢ = 0.02 λ² − 0.008 λ⁴ < 0 for λ > √2.5 (nominal strain 0.5811).
+    let law = Hyperfoam::new(&terms(&[(0.01, 2.0), (-0.004, 4.0)]), &[0.0]).unwrap();
+    let steps = 10_000;
+    let limit = drucker_limit(&law, Mode::Uniaxial, 1.0, steps)
+        .unwrap()
+        .unwrap();
+    let exact = 2.5_f64.sqrt() - 1.0;
+    assert!(
+        limit >= exact && limit - exact <= 1.0 / steps as f64,
+        "{limit} vs {exact}"
+    );
+    // stable in compression down to −0.9, and the seat foam is stable everywhere
+    assert_eq!(
+        drucker_limit(&law, Mode::Uniaxial, -0.9, 100).unwrap(),
+        None
+    );
+    for mode in [
+        Mode::Uniaxial,
+        Mode::Equibiaxial,
+        Mode::Planar,
+        Mode::Volumetric,
+    ] {
+        for max in [-0.9, 2.0] {
+            assert_eq!(
+                drucker_limit(&foam_n2_shared(), mode, max, 50).unwrap(),
+                None,
+                "{mode:?}"
+            );
+        }
+    }
 }
