@@ -102,11 +102,9 @@ fn decompose(
 }
 
 fn assemble_stress(sp: &Spectral, n: &[Vector3<f64>; 3]) -> Matrix3<f64> {
-    let mut s = Matrix3::zeros();
-    for a in 0..3 {
-        s += sp.s[a] * n[a] * n[a].transpose();
-    }
-    s
+    n.iter()
+        .zip(sp.s)
+        .fold(Matrix3::zeros(), |s, (na, sa)| s + sa * na * na.transpose())
 }
 
 /// W, **S** and ℂ of a spectral law at **F**.
