@@ -1,0 +1,208 @@
+//! The hook through which terms that are not solid elements enter the Newton system:
+//! contact pairs, rigid bodies, couplings, springs (seatlab-contact), or anything else that
+//! adds forces and stiffness at the current configuration.
+//!
+//! # Sign convention
+//! The solver drives the out-of-balance vector **r**(**u**) = **f**_int(**u**) − **f**_ext to
+//! zero and solves **K** Δ**u** = −**r** with **K** = ∂**r**/∂**u**. A contribution adds its own
+//! internal-force-like term **r**_c (e.g. a spring between nodes a and b adds
+//! k(**u**_a − **u**_b) to node a and the opposite to node b) and its tangent ∂**r**_c/∂**u**.
+//! Forces pushing on the body enter with a minus sign (they are external).
+//!
+//! # Life cycle (per analysis)
+//! 1. [`Contribution::node_dofs`] once, before the DOF map is built: nodes that need DOFs
+//!    (3 translations, or 6 for a rotating reference node whose DOFs 4–6 `*BOUNDARY` and
+//!    `*CLOAD` can then address).
+//! 2. [`Contribution::connectivity`] once, and again whenever [`Contribution::update`]
+//!    returned [`Update::PatternChanged`]: the DOF groups the term couples. The solver
+//!    rebuilds the sparsity pattern and the symbolic factorisation only then.
+//! 3. Per step: [`Contribution::begin_step`].
+//! 4. Per increment: [`Contribution::begin_increment`]; per Newton iteration
+//!    [`Contribution::update`] (e.g. contact search) then [`Contribution::assemble`]
+//!    (residual, and tangent when the sink asks for it — line-search evaluations do not);
+//!    when the solver's own tests pass, [`Contribution::check_convergence`] may veto
+//!    (augmented-Lagrangian update, contact status change); then either
+//!    [`Contribution::increment_converged`] (commit history, e.g. friction slip) or
+//!    [`Contribution::increment_cut_back`] (restore the history of the last converged state).
+//! 5. Each converged increment, [`Contribution::history`] adds named scalar outputs
+//!    (e.g. `CFN@SEAT`) to the frame handed to the observer.
+
+use crate::dofs::DofMap;
+use seatlab_model::{Model, Step};
+
+/// The configuration a contribution is evaluated at.
+#[derive(Clone, Copy, Debug)]
+pub struct State<'a> {
+    pub model: &'a Model,
+    pub dofs: &'a DofMap,
+    /// Total displacement (rotation for DOFs 4–6) of every global DOF at the current iterate.
+    pub u: &'a [f64],
+    /// The same at the last converged increment.
+    pub u_converged: &'a [f64],
+    /// Index of the step (0-based) and increment (1-based) being solved.
+    pub step: usize,
+    pub increment: usize,
+    /// Step time at the end of the increment, the increment size and the step period.
+    pub step_time: f64,
+    pub dt: f64,
+    pub step_period: f64,
+    /// Total time (all previous steps' periods plus `step_time`).
+    pub total_time: f64,
+}
+
+impl State<'_> {
+    /// Displacement of node `n` (zero for a node without DOFs).
+    pub fn displacement(&self, n: usize) -> [f64; 3] {
+        let r = self.dofs.node(n);
+        if r.is_empty() {
+            return [0.0; 3];
+        }
+        [self.u[r.start], self.u[r.start + 1], self.u[r.start + 2]]
+    }
+
+    /// Current position **x** = **X** + **u** of node `n`.
+    pub fn position(&self, n: usize) -> [f64; 3] {
+        let (x, u) = (self.model.nodes[n], self.displacement(n));
+        [x[0] + u[0], x[1] + u[1], x[2] + u[2]]
+    }
+
+    /// Rotation vector (DOFs 4–6) of a 6-DOF node, zero otherwise.
+    pub fn rotation(&self, n: usize) -> [f64; 3] {
+        let r = self.dofs.node(n);
+        if r.len() < 6 {
+            return [0.0; 3];
+        }
+        [
+            self.u[r.start + 3],
+            self.u[r.start + 4],
+            self.u[r.start + 5],
+        ]
+    }
+}
+
+/// What [`Contribution::update`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Update {
+    /// Same DOF coupling as before.
+    Same,
+    /// [`Contribution::connectivity`] now returns different groups.
+    PatternChanged,
+}
+
+/// The answer of [`Contribution::check_convergence`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Accept,
+    /// Keep iterating (the reason is recorded in the iteration history).
+    Continue(String),
+}
+
+/// A failure inside a contribution.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{name}: {message}")]
+pub struct ContributionError {
+    /// The contribution's name.
+    pub name: String,
+    pub message: String,
+    /// True if a smaller increment may cure it (the solver cuts back), false if fatal.
+    pub recoverable: bool,
+}
+
+/// Where a contribution adds its residual and tangent entries (global DOF indices).
+///
+/// Entries on prescribed DOFs are taken care of by the solver (they become reactions and
+/// right-hand-side corrections). A tangent entry outside the declared connectivity is an
+/// error, so that a missing [`Update::PatternChanged`] cannot go unnoticed.
+pub struct Sink<'a> {
+    pub(crate) residual: &'a mut [f64],
+    pub(crate) tangent: Option<&'a mut dyn FnMut(usize, usize, f64) -> bool>,
+    pub(crate) missed: Option<(usize, usize)>,
+}
+
+impl Sink<'_> {
+    /// True if the solver wants the tangent this time (false for residual-only evaluations).
+    pub fn wants_tangent(&self) -> bool {
+        self.tangent.is_some()
+    }
+
+    /// Adds `value` to the residual at global DOF `dof`.
+    pub fn add_residual(&mut self, dof: usize, value: f64) {
+        self.residual[dof] += value;
+    }
+
+    /// Adds `value` to K[row, col] (= ∂r_row/∂u_col). Ignored when the tangent is not wanted.
+    pub fn add_tangent(&mut self, row: usize, col: usize, value: f64) {
+        if let Some(t) = self.tangent.as_mut()
+            && !t(row, col, value)
+            && self.missed.is_none()
+        {
+            self.missed = Some((row, col));
+        }
+    }
+
+    /// Adds a dense block: `r[i]` to DOF `dofs[i]`, `k[i * n + j]` to K[dofs[i], dofs[j]]
+    /// (`k` row-major, n = `dofs.len()`; pass an empty `k` to add residuals only).
+    pub fn add_block(&mut self, dofs: &[usize], r: &[f64], k: &[f64]) {
+        let n = dofs.len();
+        for (i, &di) in dofs.iter().enumerate() {
+            self.add_residual(di, r[i]);
+        }
+        if k.len() == n * n && self.wants_tangent() {
+            for (i, &di) in dofs.iter().enumerate() {
+                for (j, &dj) in dofs.iter().enumerate() {
+                    self.add_tangent(di, dj, k[i * n + j]);
+                }
+            }
+        }
+    }
+}
+
+/// An external term of the Newton system (contact pair, rigid body, coupling, spring, …).
+/// See the module documentation for the life cycle and the sign convention.
+pub trait Contribution: Send {
+    /// A short name for messages and history columns.
+    fn name(&self) -> String;
+
+    /// Nodes that need DOFs and how many (3 or 6), beyond those of the solid elements.
+    fn node_dofs(&self) -> Vec<(usize, u8)> {
+        Vec::new()
+    }
+
+    /// The DOF groups this term couples at its current status: each group is a set of
+    /// global DOFs whose tangent block may be non-zero.
+    fn connectivity(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>);
+
+    /// True if the tangent this term adds is symmetric (false e.g. with friction). Any
+    /// unsymmetric contribution makes the solver use an LU factorisation.
+    fn is_symmetric(&self) -> bool {
+        true
+    }
+
+    /// A step starts (activate, deactivate, read the step's data).
+    fn begin_step(&mut self, _step_index: usize, _step: &Step) {}
+
+    /// An increment starts from the last converged state `state`.
+    fn begin_increment(&mut self, _state: &State) {}
+
+    /// Called before every assembly at the new iterate (contact search, status update).
+    fn update(&mut self, _state: &State) -> Result<Update, ContributionError> {
+        Ok(Update::Same)
+    }
+
+    /// Adds the residual (and, if `sink.wants_tangent()`, the tangent) at `state`.
+    fn assemble(&self, state: &State, sink: &mut Sink) -> Result<(), ContributionError>;
+
+    /// Called when the solver's residual and correction tests pass; may veto.
+    fn check_convergence(&mut self, _state: &State) -> Verdict {
+        Verdict::Accept
+    }
+
+    /// The increment converged at `state`: commit history variables.
+    fn increment_converged(&mut self, _state: &State) {}
+
+    /// The increment is abandoned: restore the history of the last converged increment.
+    fn increment_cut_back(&mut self) {}
+
+    /// Named scalar outputs at a converged state (e.g. `("CFN@SEAT", 512.0)`).
+    fn history(&self, _state: &State, _out: &mut Vec<(String, f64)>) {}
+}

@@ -1,0 +1,212 @@
+//! Sparsity pattern of the Newton system and race-free parallel scatter.
+//!
+//! Unknowns are the *free* equations: the DOFs not prescribed by a boundary condition,
+//! numbered node-major so that the equations of one node are contiguous. The pattern is the
+//! full (both triangles) compressed-column structure of K_ff with sorted row indices, built
+//! once per topology (elements, contribution connectivity, set of prescribed DOFs). Element
+//! entries are located by one binary search per (row node, column) pair.
+//!
+//! Parallel assembly colours the elements greedily so that no two elements of one colour
+//! share a node (Farhat & Crivelli 1989, element-by-element colouring): the elements of a
+//! colour write disjoint residual rows and disjoint matrix entries, so they are scattered
+//! concurrently without locks or atomics.
+
+use std::ops::Range;
+
+/// Equation number of a prescribed DOF.
+pub const PRESCRIBED: usize = usize::MAX;
+
+/// Compressed-column pattern of K_ff plus the node graph used for the ordering.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pattern {
+    /// Number of equations.
+    pub n: usize,
+    pub colptr: Vec<usize>,
+    pub rowidx: Vec<usize>,
+    /// Equations of each graph vertex (a node with at least one free equation).
+    pub node_eqs: Vec<Range<usize>>,
+    /// Node graph in CSR form over the vertices (no self loops), for METIS.
+    pub node_xadj: Vec<usize>,
+    pub node_adjncy: Vec<usize>,
+}
+
+impl Pattern {
+    /// Builds the pattern. `eq[g]` is the equation of global DOF `g` (or [`PRESCRIBED`]),
+    /// `node_dofs(n)` the global DOFs of node `n`, `groups` lists of mutually coupled nodes.
+    pub fn build<'a>(
+        eq: &[usize],
+        node_dofs: impl Fn(usize) -> Range<usize>,
+        num_nodes: usize,
+        groups: impl Iterator<Item = &'a [usize]>,
+    ) -> Pattern {
+        let node_eq = |nd: usize| -> Range<usize> {
+            let mut r = node_dofs(nd).filter_map(|g| (eq[g] != PRESCRIBED).then_some(eq[g]));
+            match r.next() {
+                Some(first) => first..r.last().unwrap_or(first) + 1,
+                None => 0..0,
+            }
+        };
+        let mut adj: Vec<Vec<usize>> = vec![Vec::new(); num_nodes];
+        for g in groups {
+            for &a in g {
+                adj[a].extend_from_slice(g);
+            }
+        }
+        let mut vertex = vec![usize::MAX; num_nodes];
+        let mut node_eqs = Vec::new();
+        for nd in 0..num_nodes {
+            let r = node_eq(nd);
+            if !r.is_empty() {
+                vertex[nd] = node_eqs.len();
+                node_eqs.push(r);
+            }
+        }
+        let n = node_eqs.last().map_or(0, |r| r.end);
+        let (mut colptr, mut rowidx) = (vec![0usize], Vec::new());
+        let (mut node_xadj, mut node_adjncy) = (vec![0usize], Vec::new());
+        for (nd, list) in adj.iter_mut().enumerate() {
+            list.sort_unstable();
+            list.dedup();
+            list.retain(|&m| vertex[m] != usize::MAX);
+            if vertex[nd] == usize::MAX {
+                continue;
+            }
+            // Free-only nodes coupled to nothing still need their diagonal.
+            if list.binary_search(&nd).is_err() {
+                let at = list.partition_point(|&m| m < nd);
+                list.insert(at, nd);
+            }
+            let rows: usize = list.iter().map(|&m| node_eqs[vertex[m]].len()).sum();
+            for _ in node_eqs[vertex[nd]].clone() {
+                for &m in list.iter() {
+                    rowidx.extend(node_eqs[vertex[m]].clone());
+                }
+                colptr.push(colptr.last().unwrap() + rows);
+            }
+            node_adjncy.extend(list.iter().filter(|&&m| m != nd).map(|&m| vertex[m]));
+            node_xadj.push(node_adjncy.len());
+        }
+        Pattern {
+            n,
+            colptr,
+            rowidx,
+            node_eqs,
+            node_xadj,
+            node_adjncy,
+        }
+    }
+
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.rowidx.len()
+    }
+
+    /// Position of entry (row, col) in the value array, if it is in the pattern.
+    pub fn find(&self, row: usize, col: usize) -> Option<usize> {
+        let r = &self.rowidx[self.colptr[col]..self.colptr[col + 1]];
+        r.binary_search(&row).ok().map(|i| self.colptr[col] + i)
+    }
+}
+
+/// Greedy colouring of elements (given by their node lists) such that elements of one
+/// colour share no node. Returns the element indices grouped by colour.
+pub fn colour(num_nodes: usize, elems: &[&[usize]]) -> Vec<Vec<usize>> {
+    let mut node_elems: Vec<Vec<usize>> = vec![Vec::new(); num_nodes];
+    for (e, nodes) in elems.iter().enumerate() {
+        for &n in nodes.iter() {
+            node_elems[n].push(e);
+        }
+    }
+    let mut colour_of = vec![usize::MAX; elems.len()];
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut used: Vec<usize> = Vec::new(); // used[c] == e marks colour c taken for element e
+    for (e, nodes) in elems.iter().enumerate() {
+        for &n in nodes.iter() {
+            for &o in &node_elems[n] {
+                let c = colour_of[o];
+                if c != usize::MAX {
+                    used[c] = e;
+                }
+            }
+        }
+        let c = (0..groups.len())
+            .find(|&c| used[c] != e)
+            .unwrap_or_else(|| {
+                groups.push(Vec::new());
+                used.push(usize::MAX);
+                groups.len() - 1
+            });
+        colour_of[e] = c;
+        groups[c].push(e);
+    }
+    groups
+}
+
+/// A slice shared between rayon workers that write provably disjoint entries.
+#[derive(Clone, Copy)]
+pub struct SharedMut {
+    ptr: *mut f64,
+    len: usize,
+}
+
+// SAFETY: used only within one colour, whose elements touch disjoint entries.
+unsafe impl Send for SharedMut {}
+unsafe impl Sync for SharedMut {}
+
+impl SharedMut {
+    pub fn new(s: &mut [f64]) -> Self {
+        SharedMut {
+            ptr: s.as_mut_ptr(),
+            len: s.len(),
+        }
+    }
+
+    /// Adds `v` at `i`.
+    ///
+    /// # Safety
+    /// No other thread may access index `i` concurrently.
+    #[inline]
+    pub unsafe fn add(&self, i: usize, v: f64) {
+        assert!(i < self.len);
+        // SAFETY: bounds checked above; exclusivity guaranteed by the caller.
+        unsafe { *self.ptr.add(i) += v }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two hex-like groups sharing nodes 1 and 2; node 3 prescribed in DOF 2.
+    #[test]
+    fn pattern_and_colouring() {
+        // 5 nodes × 3 DOFs; node 3's second DOF prescribed.
+        let mut eq = Vec::new();
+        let mut k = 0;
+        for g in 0..15 {
+            if g == 10 {
+                eq.push(PRESCRIBED);
+            } else {
+                eq.push(k);
+                k += 1;
+            }
+        }
+        let groups: Vec<&[usize]> = vec![&[0, 1, 2], &[1, 2, 3], &[4]];
+        let p = Pattern::build(&eq, |n| 3 * n..3 * n + 3, 5, groups.iter().copied());
+        assert_eq!(p.n, 14);
+        // column of equation 0 (node 0): rows of nodes 0, 1, 2.
+        assert_eq!(
+            &p.rowidx[p.colptr[0]..p.colptr[1]],
+            &(0..9).collect::<Vec<_>>()[..]
+        );
+        assert!(p.find(9, 3).is_some() && p.find(9, 0).is_none());
+        // the pattern is structurally symmetric
+        for c in 0..p.n {
+            for &r in &p.rowidx[p.colptr[c]..p.colptr[c + 1]] {
+                assert!(p.find(c, r).is_some());
+            }
+        }
+        let cols = colour(5, &groups);
+        assert_eq!(cols, vec![vec![0, 2], vec![1]]);
+    }
+}
