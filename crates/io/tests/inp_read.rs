@@ -412,3 +412,22 @@ fn unreadable_file_is_an_error_with_the_path() {
         "{e}"
     );
 }
+
+#[test]
+fn the_sample_deck_round_trips_through_the_writer() {
+    let m = read_inp_str(DECK, "deck.inp").unwrap();
+    let text = seatlab_io::write_inp(&m).unwrap();
+    assert_eq!(read_inp_str(&text, "written.inp").unwrap(), m, "{text}");
+}
+
+/// Regression (found by the keyword-soup property test): a GENERATE range spanning all of
+/// i64 overflowed and aborted with "capacity overflow".
+#[test]
+fn generate_over_the_whole_label_range_is_an_error_not_an_overflow() {
+    expect_error(
+        &format!("{NODES}*NSET, NSET=A, GENERATE\n-9223372036854775808, 9223372036854775807, 1\n"),
+        7,
+        "NSET",
+        &["18446744073709551616 labels", "only 4 are defined"],
+    );
+}

@@ -111,8 +111,8 @@ pub fn write_inp(m: &Model) -> Result<String, WriteError> {
         let _ = writeln!(o, "*AMPLITUDE, NAME={name}{time}");
         lines(&mut o, a.points.iter().flat_map(|&(t, v)| [R(t), R(v)]), 8);
     }
-    for s in &m.steps {
-        write_step(&mut o, m, s);
+    for (k, s) in m.steps.iter().enumerate() {
+        write_step(&mut o, m, k + 1, s);
     }
     Ok(o)
 }
@@ -189,13 +189,15 @@ fn load_params(op: Op, amp: &Option<String>) -> String {
     s
 }
 
-fn write_step(o: &mut String, m: &Model, s: &Step) {
-    let nl = if s.nlgeom { "YES" } else { "NO" };
-    let _ = writeln!(
-        o,
-        "*STEP, NAME={}, NLGEOM={nl}, INC={}",
-        s.name, s.max_increments
-    );
+fn write_step(o: &mut String, m: &Model, k: usize, s: &Step) {
+    // The reader's default name is left implicit (CalculiX warns about NAME=).
+    let name = if s.name == format!("Step-{k}") {
+        String::new()
+    } else {
+        format!(", NAME={}", s.name)
+    };
+    let nl = if s.nlgeom { ", NLGEOM" } else { "" };
+    let _ = writeln!(o, "*STEP{name}{nl}, INC={}", s.max_increments);
     let p = &s.static_params;
     let direct = if p.direct { ", DIRECT" } else { "" };
     let _ = writeln!(

@@ -6,12 +6,13 @@ use crate::inp::InpError;
 use crate::inp::builder::{Builder, add_to_set};
 use crate::inp::card::{Card, DataLine};
 
-/// Largest number of labels one `GENERATE` line may produce (guards against typos such as
-/// `1, 1000000000000`).
-const MAX_GENERATE: i64 = 100_000_000;
-
-/// Labels `first, last[, incr]` of a `GENERATE` data line.
-fn generate(card: &Card, line: &DataLine) -> Result<Vec<i64>, InpError> {
+/// The labels `first, first + incr, …, <= last` of a `GENERATE` data line, lazily. At most
+/// `limit` labels (the number of defined nodes or elements: more cannot all exist).
+fn generate(
+    card: &Card,
+    line: &DataLine,
+    limit: usize,
+) -> Result<impl Iterator<Item = i64>, InpError> {
     line.at_most(card, 3)?;
     let first = line.int(card, 0, "first label")?;
     let last = line.int(card, 1, "last label")?;
@@ -20,13 +21,22 @@ fn generate(card: &Card, line: &DataLine) -> Result<Vec<i64>, InpError> {
     } else {
         line.int(card, 2, "increment")?
     };
-    if incr <= 0 || last < first || (last - first) / incr > MAX_GENERATE {
+    let count = (i128::from(last) - i128::from(first)) / i128::from(incr.max(1)) + 1;
+    if incr <= 0 || last < first {
         return Err(card.err_at(
             line,
             format!("GENERATE {first}, {last}, {incr}: expected first <= last and increment > 0"),
         ));
     }
-    Ok((first..=last).step_by(incr as usize).collect())
+    if count > limit as i128 {
+        return Err(card.err_at(
+            line,
+            format!(
+                "GENERATE {first}, {last}, {incr}: {count} labels, but only {limit} are defined"
+            ),
+        ));
+    }
+    Ok((0..count as i64).map(move |k| first + k * incr))
 }
 
 /// Resolves one data field to node or element indices ([`Builder::nodes_of`], [`Builder::elems_of`]).
@@ -37,7 +47,8 @@ fn members(b: &Builder, card: &Card, gen_: bool, of: Resolve) -> Result<Vec<usiz
     let mut out = Vec::new();
     for line in &card.data {
         if gen_ {
-            for label in generate(card, line)? {
+            let limit = b.model.nodes.len().max(b.model.elements.len());
+            for label in generate(card, line, limit)? {
                 let l = DataLine {
                     fields: vec![label.to_string()],
                     raw: String::new(),
