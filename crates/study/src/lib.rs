@@ -5,11 +5,14 @@
 //! surface, later the seating simulation. It replaces modeFRONTIER in the workflow of the
 //! seat-comfort thesis (DOE: Table 6; RSM: Tables 7–8; MOGA-II: Table 9; MCDM: Fig. 43).
 
+pub mod bench;
+pub mod config;
 pub mod doe;
 pub mod error;
 pub mod evaluator;
 pub mod functions;
 mod optim;
+pub mod optimize;
 pub mod rng;
 pub mod rsm;
 pub mod sensitivity;
