@@ -264,7 +264,11 @@ fn solve_free<L: Hyperelastic + ?Sized>(
         // Newton in y = ln x (R is close to a power law in x), a step of at most a factor e.
         let de_dy = if kin == Kinematics::Finite { x * x } else { x };
         let slope: f64 = free.iter().map(|&b| r.ds_de[(f0, b)]).sum::<f64>() * de_dy;
-        let newton = x * (-residual / slope).clamp(-1.0, 1.0).exp();
+        let dy = -residual / slope;
+        if slope > 0.0 && dy.abs() <= 1e-13 {
+            return Ok(state(kin, stretches, &r)); // the correction is at round-off level
+        }
+        let newton = x * dy.clamp(-1.0, 1.0).exp();
         let next = if slope > 0.0 && newton > lo && newton < hi {
             newton
         } else if hi.is_finite() && lo > 0.0 {
@@ -274,7 +278,7 @@ fn solve_free<L: Hyperelastic + ?Sized>(
         } else {
             2.0 * x
         };
-        if (next - x).abs() <= 1e-14 * x || hi - lo <= 1e-15 * x {
+        if hi - lo <= 1e-15 * x {
             let stretches = build(next);
             return Ok(state(kin, stretches, &law.principal(stretches)?));
         }

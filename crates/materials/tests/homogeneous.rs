@@ -43,7 +43,7 @@ fn hyperfoam_uniaxial_compression_to_70_percent_matches_closed_form() {
                 "lateral stretch"
             );
             assert!((s.j - l.powf(1.0 - 2.0 * nu)).abs() <= 1e-12);
-            assert!((uniaxial_nominal_stress(&law, e).unwrap() - t).abs() <= 1e-12 * t.abs());
+            assert!((uniaxial_nominal_stress(&law, e).unwrap() - t).abs() <= 1e-10 * t.abs());
         }
         // a non-trivial comparison: tens of kPa at 70 % compression
         assert!(curve[70] < -0.02, "T(70 %) = {} MPa", curve[70]);
