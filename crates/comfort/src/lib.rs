@@ -23,8 +23,10 @@ pub mod mat;
 pub mod metrics;
 pub mod process;
 pub mod read;
+pub mod surface;
 pub mod synthetic;
 pub mod units;
+pub mod virtual_mat;
 
 pub use analysis::{Analysis, AnalysisOptions, analyse};
 pub use map::{MapTotals, PressureMap};
