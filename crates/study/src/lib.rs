@@ -11,12 +11,16 @@ pub mod doe;
 pub mod error;
 pub mod evaluator;
 pub mod functions;
+pub mod mcdm;
 mod optim;
 pub mod optimize;
+pub mod output;
 pub mod rng;
 pub mod rsm;
+pub mod runner;
 pub mod sensitivity;
 pub mod variables;
+pub mod workflow;
 
 pub use error::{EvalError, Result, StudyError};
 pub use variables::{Domain, Variable};
