@@ -26,6 +26,7 @@
 //! The [`homogeneous`] module gives closed-form/semi-analytic homogeneous responses
 //! (uniaxial, equibiaxial, planar, volumetric) for material fitting and verification.
 
+mod eigen;
 mod error;
 pub mod homogeneous;
 mod hyperfoam;

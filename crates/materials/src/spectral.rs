@@ -20,9 +20,10 @@
 //! exactly the L'Hôpital limit G_ab → ½(M_bb − M_ab) of Holzapfel 2000, eq. 6.200, so the
 //! tangent is exact at equal and at nearly equal stretches, with no perturbation.
 
+use crate::eigen::sym_eigen3;
 use crate::tensor::sym_dyad;
 use crate::{MaterialError, PrincipalResponse, Response, Stress, jacobian};
-use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector3};
+use nalgebra::{Matrix3, Matrix6, Vector3};
 
 /// Principal pairs (a, b), a < b, in the order used by [`Spectral::g`].
 pub(crate) const PAIRS: [(usize, usize); 3] = [(0, 1), (1, 2), (0, 2)];
@@ -92,13 +93,12 @@ fn decompose(
     law: impl Fn(&[f64; 3], f64) -> Spectral,
 ) -> Result<(Spectral, [Vector3<f64>; 3]), MaterialError> {
     let j = jacobian(f)?;
-    let eig = SymmetricEigen::new(f.transpose() * f);
-    let c = [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]];
+    let (c, v) = sym_eigen3(&(f.transpose() * f));
+    if c.iter().any(|&ca| ca <= 0.0) {
+        return Err(MaterialError::NonPositiveJacobian { j });
+    }
     let sp = checked(law(&c, j), &c)?;
-    Ok((
-        sp,
-        [0, 1, 2].map(|a| eig.eigenvectors.column(a).into_owned()),
-    ))
+    Ok((sp, [0, 1, 2].map(|a| v.column(a).into_owned())))
 }
 
 fn assemble_stress(sp: &Spectral, n: &[Vector3<f64>; 3]) -> Matrix3<f64> {
