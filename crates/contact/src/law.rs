@@ -53,16 +53,25 @@ pub struct Traction<T> {
 
 /// Evaluates the law. `lambda`: pressure multiplier; `gap`: signed normal gap; `slip`:
 /// tangential slip g_T since the last converged state; `tau_old`: converged tangential
-/// traction already projected onto the current tangent plane.
+/// traction already projected onto the current tangent plane. `held_closed`: the point is
+/// held closed (chatter control) — p = λ − ε_N g without the bracket, frictionless if p < 0.
 pub fn traction<T: Real>(
     law: &LawParams,
     lambda: f64,
     gap: T,
     slip: &V3<T>,
     tau_old: &V3<T>,
+    held_closed: bool,
 ) -> Traction<T> {
     let z = T::from(0.0);
     let p = T::from(lambda) - gap * law.eps_n;
+    if held_closed && p.re() <= 0.0 {
+        return Traction {
+            p,
+            tau: [z; 3],
+            status: Status::Stick,
+        };
+    }
     if p.re() <= 0.0 {
         return Traction {
             p: z,
@@ -114,7 +123,7 @@ mod tests {
     /// (p, τ) as a 4-vector function of (g, g_T) for the derivative checks.
     fn f<T: Real>(x: &[T; 4], lambda: f64) -> [T; 4] {
         let tau_old = [T::from(0.3), T::from(-0.1), T::from(0.0)];
-        let tr = traction(&LAW, lambda, x[0], &[x[1], x[2], x[3]], &tau_old);
+        let tr = traction(&LAW, lambda, x[0], &[x[1], x[2], x[3]], &tau_old, false);
         [tr.p, tr.tau[0], tr.tau[1], tr.tau[2]]
     }
 
@@ -129,6 +138,7 @@ mod tests {
             x0[0],
             &[x0[1], x0[2], x0[3]],
             &[0.3, -0.1, 0.0],
+            false,
         );
         assert_eq!(st.status, expect);
         let h = 1e-6;
@@ -177,17 +187,17 @@ mod tests {
     #[test]
     fn open_gap_gives_no_traction() {
         check([0.01, 0.0, 0.1, 0.0], 0.0, Status::Open);
-        let tr = traction(&LAW, 0.0, 0.01, &[0.0; 3], &[0.0; 3]);
+        let tr = traction(&LAW, 0.0, 0.01, &[0.0; 3], &[0.0; 3], false);
         assert_eq!(tr.p, 0.0);
     }
 
     /// In slip the shear traction equals μ p exactly; below the limit it does not slip.
     #[test]
     fn coulomb_limit_holds_in_slip() {
-        let tr = traction(&LAW, 0.0, -0.1, &[0.5, 0.0, 0.0], &[0.0; 3]);
+        let tr = traction(&LAW, 0.0, -0.1, &[0.5, 0.0, 0.0], &[0.0; 3], false);
         assert_eq!(tr.status, Status::Slip);
         assert!((norm(&tr.tau) - LAW.mu * tr.p).abs() < 1e-14);
-        let tr = traction(&LAW, 0.0, -0.1, &[0.05, 0.0, 0.0], &[0.0; 3]);
+        let tr = traction(&LAW, 0.0, -0.1, &[0.05, 0.0, 0.0], &[0.0; 3], false);
         assert_eq!(tr.status, Status::Stick);
         assert!(norm(&tr.tau) < LAW.mu * tr.p);
     }

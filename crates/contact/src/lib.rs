@@ -6,6 +6,8 @@
 //! ([`scalar`]); [`rotation`] carries finite rotations of rigid bodies.
 
 pub mod geom;
+pub mod kernel;
 pub mod law;
 pub mod rotation;
 pub mod scalar;
+pub mod surface;
