@@ -119,7 +119,26 @@ pub struct Sink<'a> {
     pub(crate) missed: Option<(usize, usize)>,
 }
 
-impl Sink<'_> {
+impl<'a> Sink<'a> {
+    /// A sink over caller-owned storage: `tangent(row, col, value)` returns false for an entry
+    /// outside the pattern. The solver builds its own; this lets a contribution be
+    /// finite-difference-checked on its own in unit tests.
+    pub fn new(
+        residual: &'a mut [f64],
+        tangent: Option<&'a mut dyn FnMut(usize, usize, f64) -> bool>,
+    ) -> Self {
+        Sink {
+            residual,
+            tangent,
+            missed: None,
+        }
+    }
+
+    /// The first tangent entry that fell outside the pattern, if any.
+    pub fn missed(&self) -> Option<(usize, usize)> {
+        self.missed
+    }
+
     /// True if the solver wants the tangent this time (false for residual-only evaluations).
     pub fn wants_tangent(&self) -> bool {
         self.tangent.is_some()
