@@ -196,6 +196,8 @@ mod tests {
         }
     }
 
+    // Gaussian elimination with partial pivoting reads clearest with explicit indices.
+    #[allow(clippy::needless_range_loop)]
     fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> [f64; 3] {
         for i in 0..3 {
             let p = (i..3)

@@ -8,9 +8,11 @@
 //!
 //! **Backrest**: the thesis names the zones (1/2 shoulder, 4 upper back, 6 lower back,
 //! 8 coccyx, 7/9 lateral iliac crest) but not their sizes; the layout below (in fractions of
-//! sitting acromion height and biacromial breadth, bottom = seat end) is seatlab's assumption
-//! pending Hartung's figure [U]: 8 centre, 0–20 %; 7 / 6 / 9 at 20–45 %; 3 / 4 / 5 at 45–80 %;
-//! 1 / 2 at 80–100 %; centre column ±20 % of the width, sides out to ±50 %.
+//! sitting acromion height H and biacromial breadth, bottom = seat end) is seatlab's assumption
+//! pending Hartung's figure [U]: 8 centre, 0–12 % of H; 7 / 6 / 9 at 12–35 % (the iliac crest
+//! sits ≈ 230 mm above the seat for an m50, ≈ 0.38 H); 3 / 4 / 5 at 35–60 %; 1 / 2 (shoulder
+//! blades) at 60–80 % — the acromion itself does not touch the backrest, and 0.8 H ≈ 480 mm
+//! stays near the top of a 457 mm mat; centre column ±20 % of the width, sides out to ±50 %.
 //!
 //! Map frame: x along columns, y along rows (mm, from the mat corner), z toward the occupant.
 //! The body's forward (cushion) or upward (backrest) direction is ±y; with (forward, left, up)
@@ -68,15 +70,15 @@ pub const CUSHION_ZONES: [ZoneDef; 8] = [
 
 /// Backrest zones (seatlab's assumed layout, see the module doc).
 pub const BACKREST_ZONES: [ZoneDef; 9] = [
-    z(1, "shoulder L", -0.50, 0.0, 0.80, 1.0),
-    z(2, "shoulder R", 0.0, 0.50, 0.80, 1.0),
-    z(3, "upper back side L", -0.50, -0.20, 0.45, 0.80),
-    z(4, "upper back", -0.20, 0.20, 0.45, 0.80),
-    z(5, "upper back side R", 0.20, 0.50, 0.45, 0.80),
-    z(6, "lower back", -0.20, 0.20, 0.20, 0.45),
-    z(7, "iliac crest L", -0.50, -0.20, 0.20, 0.45),
-    z(8, "coccyx", -0.20, 0.20, 0.0, 0.20),
-    z(9, "iliac crest R", 0.20, 0.50, 0.20, 0.45),
+    z(1, "shoulder L", -0.50, 0.0, 0.60, 0.80),
+    z(2, "shoulder R", 0.0, 0.50, 0.60, 0.80),
+    z(3, "upper back side L", -0.50, -0.20, 0.35, 0.60),
+    z(4, "upper back", -0.20, 0.20, 0.35, 0.60),
+    z(5, "upper back side R", 0.20, 0.50, 0.35, 0.60),
+    z(6, "lower back", -0.20, 0.20, 0.12, 0.35),
+    z(7, "iliac crest L", -0.50, -0.20, 0.12, 0.35),
+    z(8, "coccyx", -0.20, 0.20, 0.0, 0.12),
+    z(9, "iliac crest R", 0.20, 0.50, 0.12, 0.35),
 ];
 
 /// Where the map lies on the pressure map (mm, map frame).

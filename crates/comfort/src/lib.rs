@@ -21,6 +21,7 @@ pub mod criteria;
 pub mod map;
 pub mod mat;
 pub mod metrics;
+pub mod plot;
 pub mod process;
 pub mod read;
 pub mod surface;

@@ -136,7 +136,7 @@ impl SurfacePressure {
                 expected: vertices.len(),
             });
         }
-        if !(max_edge_mm > 0.0) {
+        if max_edge_mm.is_nan() || max_edge_mm <= 0.0 {
             return Err(SurfaceError::Sample {
                 index: 0,
                 what: "max_edge_mm must be > 0".into(),

@@ -107,88 +107,80 @@ impl Buckets {
     }
 }
 
-/// Local surface at `q`: mean position and mean normal of the samples within `r`.
-fn local_plane(
-    s: &SurfacePressure,
-    idx: &Buckets,
-    q: [f64; 3],
+/// A point on the traced mat with its tangent (direction of travel) and normal.
+type Pose = ([f64; 3], [f64; 3], [f64; 3]);
+
+/// The surface as the tracer sees it: samples, their bucket index, the fit radius.
+struct Tracer<'a> {
+    s: &'a SurfacePressure,
+    idx: Buckets,
     r: f64,
-) -> Option<([f64; 3], [f64; 3])> {
-    let (mut c, mut n, mut k) = ([0.0; 3], [0.0; 3], 0usize);
-    for i in idx.near(&q) {
-        if norm(sub(s.points[i], q)) <= r {
-            c = add(c, s.points[i]);
-            n = add(n, unit(s.normals[i]).unwrap_or([0.0; 3]));
-            k += 1;
-        }
-    }
-    if k == 0 {
-        return None;
-    }
-    Some((scale(c, 1.0 / k as f64), unit(n)?))
 }
 
-/// One step of `h` from `q` along `t` on the surface; returns the new point, tangent, normal.
-fn step(
-    s: &SurfacePressure,
-    idx: &Buckets,
-    q: [f64; 3],
-    t: [f64; 3],
-    n: [f64; 3],
-    h: f64,
-    r: f64,
-) -> ([f64; 3], [f64; 3], [f64; 3]) {
-    let guess = add(q, scale(t, h));
-    match local_plane(s, idx, guess, r) {
-        Some((c, n2)) => {
-            let on = sub(guess, scale(n2, dot(sub(guess, c), n2)));
-            let d = sub(on, q);
-            let t2 = unit(sub(d, scale(n2, dot(d, n2)))).unwrap_or(t);
-            // keep the step length: re-scale the chord to h
-            let p = add(q, scale(unit(d).unwrap_or(t), h));
-            let p = sub(p, scale(n2, dot(sub(p, c), n2)));
-            (p, t2, n2)
-        }
-        None => (guess, t, n),
-    }
-}
-
-/// Points at arc lengths `(i + ½ − count/2)·pitch + shift` from `q` along ±t, i = 0..count.
-fn trace(
-    s: &SurfacePressure,
-    idx: &Buckets,
-    q: [f64; 3],
-    t: [f64; 3],
-    n: [f64; 3],
-    pitch: f64,
-    count: usize,
-    shift: f64,
-    r: f64,
-) -> Vec<([f64; 3], [f64; 3], [f64; 3])> {
-    let h = pitch / 2.0;
-    let targets: Vec<f64> = (0..count)
-        .map(|i| (i as f64 + 0.5 - count as f64 / 2.0) * pitch + shift)
-        .collect();
-    let mut out = vec![(q, t, n); count];
-    for dir in [1.0, -1.0] {
-        let (mut p, mut tt, mut nn, mut sdist) = (q, scale(t, dir), n, 0.0);
-        let mut want: Vec<usize> = (0..count).filter(|&i| targets[i] * dir >= 0.0).collect();
-        want.sort_by(|&a, &b| (targets[a] * dir).total_cmp(&(targets[b] * dir)));
-        for i in want {
-            while sdist + h <= targets[i] * dir + 1e-9 {
-                (p, tt, nn) = step(s, idx, p, tt, nn, h, r);
-                sdist += h;
+impl Tracer<'_> {
+    /// Local surface at `q`: mean position and mean normal of the samples within `r`.
+    fn local_plane(&self, q: [f64; 3]) -> Option<([f64; 3], [f64; 3])> {
+        let (mut c, mut n, mut k) = ([0.0; 3], [0.0; 3], 0usize);
+        for i in self.idx.near(&q) {
+            if norm(sub(self.s.points[i], q)) <= self.r {
+                c = add(c, self.s.points[i]);
+                n = add(n, unit(self.s.normals[i]).unwrap_or([0.0; 3]));
+                k += 1;
             }
-            let rest = targets[i] * dir - sdist;
-            let (pi, ti, ni) = if rest > 1e-9 {
-                step(s, idx, p, tt, nn, rest, r)
-            } else {
-                (p, tt, nn)
-            };
-            out[i] = (pi, scale(ti, dir), ni);
+        }
+        if k == 0 {
+            return None;
+        }
+        Some((scale(c, 1.0 / k as f64), unit(n)?))
+    }
+
+    /// One step of length `h` from pose (q, t, n) along t, back onto the surface.
+    fn step(&self, (q, t, n): Pose, h: f64) -> Pose {
+        let guess = add(q, scale(t, h));
+        match self.local_plane(guess) {
+            Some((c, n2)) => {
+                let on = sub(guess, scale(n2, dot(sub(guess, c), n2)));
+                let d = sub(on, q);
+                let t2 = unit(sub(d, scale(n2, dot(d, n2)))).unwrap_or(t);
+                // keep the step length: re-scale the chord to h, then onto the plane
+                let p = add(q, scale(unit(d).unwrap_or(t), h));
+                let p = sub(p, scale(n2, dot(sub(p, c), n2)));
+                (p, t2, n2)
+            }
+            None => (guess, t, n),
         }
     }
-    out
+
+    /// Poses at arc lengths `(i + ½ − count/2)·pitch + shift` from `start` along ±t,
+    /// i = 0..count, marching in half-pitch steps.
+    fn trace(&self, start: Pose, pitch: f64, count: usize, shift: f64) -> Vec<Pose> {
+        let (q, t, n) = start;
+        let h = pitch / 2.0;
+        let targets: Vec<f64> = (0..count)
+            .map(|i| (i as f64 + 0.5 - count as f64 / 2.0) * pitch + shift)
+            .collect();
+        let mut out = vec![start; count];
+        for dir in [1.0, -1.0] {
+            let mut pose = (q, scale(t, dir), n);
+            let mut sdist = 0.0;
+            let mut want: Vec<usize> = (0..count).filter(|&i| targets[i] * dir >= 0.0).collect();
+            want.sort_by(|&a, &b| (targets[a] * dir).total_cmp(&(targets[b] * dir)));
+            for i in want {
+                while sdist + h <= targets[i] * dir + 1e-9 {
+                    pose = self.step(pose, h);
+                    sdist += h;
+                }
+                let rest = targets[i] * dir - sdist;
+                let (pi, ti, ni) = if rest > 1e-9 {
+                    self.step(pose, rest)
+                } else {
+                    pose
+                };
+                out[i] = (pi, scale(ti, dir), ni);
+            }
+        }
+        out
+    }
 }
 
 /// Lays `mat` on the surface of `s` (see the module doc).
@@ -198,13 +190,18 @@ pub fn lay(
     pl: &MatPlacement,
 ) -> Result<LaidMat, VirtualMatError> {
     s.validate()?;
-    let pitch = mat.pitch_row_mm.max(mat.pitch_col_mm);
-    let r = pitch; // neighbourhood radius of the local plane fit
-    let idx = Buckets::new(&s.points, r);
-    let (c0, n0) = local_plane(s, &idx, pl.origin, r).ok_or(VirtualMatError::OffSurface {
-        origin: pl.origin,
-        radius_mm: r,
-    })?;
+    let r = mat.pitch_row_mm.max(mat.pitch_col_mm); // neighbourhood radius of the plane fit
+    let tr = Tracer {
+        s,
+        idx: Buckets::new(&s.points, r),
+        r,
+    };
+    let (c0, n0) = tr
+        .local_plane(pl.origin)
+        .ok_or(VirtualMatError::OffSurface {
+            origin: pl.origin,
+            radius_mm: r,
+        })?;
     let o = sub(pl.origin, scale(n0, dot(sub(pl.origin, c0), n0)));
     let t0 = unit(sub(pl.row_dir, scale(n0, dot(pl.row_dir, n0))))
         .ok_or(VirtualMatError::BadDirection(pl.row_dir))?;
@@ -212,12 +209,12 @@ pub fn lay(
         Anchor::Centre => 0.0,
         Anchor::FirstEdge => mat.rows as f64 * mat.pitch_row_mm / 2.0,
     };
-    let spine = trace(s, &idx, o, t0, n0, mat.pitch_row_mm, mat.rows, shift, r);
+    let spine = tr.trace((o, t0, n0), mat.pitch_row_mm, mat.rows, shift);
     let mut centres = Vec::with_capacity(mat.rows * mat.cols);
     let mut frames = Vec::with_capacity(mat.rows * mat.cols);
     for (q, t, n) in spine {
         let b = cross(t, n);
-        for (p, bb, nn) in trace(s, &idx, q, b, n, mat.pitch_col_mm, mat.cols, 0.0, r) {
+        for (p, bb, nn) in tr.trace((q, b, n), mat.pitch_col_mm, mat.cols, 0.0) {
             let tt = cross(nn, bb);
             centres.push(p);
             frames.push([tt, bb, nn]);
