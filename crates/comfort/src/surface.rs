@@ -199,7 +199,7 @@ mod tests {
         let v = [[0.0, 0.0, 0.0], [30.0, 0.0, 0.0], [0.0, 30.0, 0.0]];
         let p = [0.0, 1.0, 0.0];
         let s = SurfacePressure::from_facets(&v, &[[0, 1, 2]], &p, 4.0).unwrap();
-        assert_eq!(s.points.len(), 64); // m = 8 → 64 sub-triangles
+        assert_eq!(s.points.len(), 121); // longest edge 42.4 mm → m = 11 → 121 sub-triangles
         let exact = 0.5 * 30.0 * 30.0 * (1.0 / 3.0);
         assert!((s.total_force_n() - exact).abs() < 1e-9 * exact);
         assert!(s.normals.iter().all(|n| (n[2] - 1.0).abs() < 1e-12));

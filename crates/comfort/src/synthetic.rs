@@ -199,8 +199,11 @@ mod tests {
     #[test]
     fn closed_form_integral_matches_midpoint_quadrature() {
         let f = AnalyticField::cushion(&MatSpec::px100());
-        let (x, y) = ([150.0, 260.0], [60.0, 300.0]);
-        let n = 1100;
+        // the rectangle's edges and the 1200-step grid align with the plateau's edges
+        // (x 88.6–208.6, y from 200), so the midpoint rule is O(h²) accurate
+        let cx = MatSpec::px100().size_mm().1 / 2.0;
+        let (x, y) = ([cx - 140.0, cx - 20.0], [60.0, 300.0]);
+        let n = 1200;
         let (hx, hy) = ((x[1] - x[0]) / n as f64, (y[1] - y[0]) / n as f64);
         let mut s = 0.0;
         for i in 0..n {
@@ -210,6 +213,6 @@ mod tests {
         }
         s *= hx * hy;
         let exact = f.integral(x, y);
-        assert!((s - exact).abs() / exact < 2e-4, "{s} vs {exact}");
+        assert!((s - exact).abs() / exact < 1e-6, "{s} vs {exact}");
     }
 }
