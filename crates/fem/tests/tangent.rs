@@ -54,7 +54,10 @@ fn element(kind: ElementKind) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
 
 fn rel_err(k: &[f64], kfd: &[f64]) -> f64 {
     let scale = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    k.iter().zip(kfd).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / scale
+    k.iter()
+        .zip(kfd)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        / scale
 }
 
 fn check_internal(kind: ElementKind, law: &Law, nlgeom: bool) -> f64 {
@@ -62,7 +65,15 @@ fn check_internal(kind: ElementKind, law: &Law, nlgeom: bool) -> f64 {
     let nd = 3 * x0.len();
     let c0 = law.evaluate(&Matrix3::identity()).unwrap().tangent;
     let f_at = |u: &[[f64; 3]], k: Option<&mut [f64]>| {
-        let inp = SolidInput { kind, label: 1, x0: &x0, u, law, nlgeom, c0: &c0 };
+        let inp = SolidInput {
+            kind,
+            label: 1,
+            x0: &x0,
+            u,
+            law,
+            nlgeom,
+            c0: &c0,
+        };
         let mut f = vec![0.0; nd];
         internal(&inp, &mut f, k).unwrap();
         f
@@ -80,14 +91,26 @@ fn check_internal(kind: ElementKind, law: &Law, nlgeom: bool) -> f64 {
             kfd[i * nd + j] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
+    let kt: Vec<f64> = (0..nd * nd).map(|i| k[(i % nd) * nd + i / nd]).collect();
+    let asym = rel_err(&k, &kt);
+    assert!(asym < 1e-10, "{kind:?}: tangent not symmetric ({asym:e})");
     rel_err(&k, &kfd)
 }
 
 fn laws() -> Vec<(&'static str, Law)> {
     vec![
-        ("hyperfoam", Law::from_model(&common::hyperfoam(0.05, 6.0, 0.2), true).unwrap()),
-        ("neo-hooke", Law::from_model(&MaterialLaw::NeoHooke { c10: 0.5, d1: 0.01 }, true).unwrap()),
-        ("svk", Law::from_model(&MaterialLaw::StVenantKirchhoff { e: 3.0, nu: 0.3 }, true).unwrap()),
+        (
+            "hyperfoam",
+            Law::from_model(&common::hyperfoam(0.05, 6.0, 0.2), true).unwrap(),
+        ),
+        (
+            "neo-hooke",
+            Law::from_model(&MaterialLaw::NeoHooke { c10: 0.5, d1: 0.01 }, true).unwrap(),
+        ),
+        (
+            "svk",
+            Law::from_model(&MaterialLaw::StVenantKirchhoff { e: 3.0, nu: 0.3 }, true).unwrap(),
+        ),
     ]
 }
 
@@ -100,7 +123,10 @@ fn internal_tangent_matches_finite_differences() {
         }
         let lin = Law::from_model(&MaterialLaw::LinearElastic { e: 2.0, nu: 0.3 }, false).unwrap();
         let e = check_internal(kind, &lin, false);
-        assert!(e < 1e-8, "{kind:?} small strain: relative tangent error {e:e}");
+        assert!(
+            e < 1e-8,
+            "{kind:?} small strain: relative tangent error {e:e}"
+        );
     }
 }
 
@@ -110,9 +136,16 @@ fn pressure_load_stiffness_matches_finite_differences() {
         let (x0, u) = element(kind);
         let nd = 3 * x0.len();
         let x = |u: &[[f64; 3]]| -> Vec<[f64; 3]> {
-            x0.iter().zip(u).map(|(p, d)| std::array::from_fn(|i| p[i] + d[i])).collect()
+            x0.iter()
+                .zip(u)
+                .map(|(p, d)| std::array::from_fn(|i| p[i] + d[i]))
+                .collect()
         };
-        let faces = if matches!(kind, ElementKind::Hex8 | ElementKind::Hex8FBar) { 6 } else { 4 };
+        let faces = if matches!(kind, ElementKind::Hex8 | ElementKind::Hex8FBar) {
+            6
+        } else {
+            4
+        };
         for face in 1..=faces {
             let mut f = vec![0.0; nd];
             let mut k = vec![0.0; nd * nd];
@@ -141,14 +174,25 @@ fn pressure_load_stiffness_matches_finite_differences() {
 fn pressure_on_closed_element_balances_and_points_inward() {
     for kind in common::ALL_KINDS {
         let (x0, _) = element(kind);
-        let faces = if matches!(kind, ElementKind::Hex8 | ElementKind::Hex8FBar) { 6 } else { 4 };
+        let faces = if matches!(kind, ElementKind::Hex8 | ElementKind::Hex8FBar) {
+            6
+        } else {
+            4
+        };
         let mut total = vec![0.0; 3 * x0.len()];
-        let c: [f64; 3] = std::array::from_fn(|d| x0.iter().map(|p| p[d]).sum::<f64>() / x0.len() as f64);
+        let c: [f64; 3] =
+            std::array::from_fn(|d| x0.iter().map(|p| p[d]).sum::<f64>() / x0.len() as f64);
         for face in 1..=faces {
             let mut f = vec![0.0; 3 * x0.len()];
             pressure(kind, &x0, face, 1.0, &mut f, None);
             // work of the face force on the radial field x - c is negative (inward)
-            let w: f64 = (0..x0.len()).map(|a| (0..3).map(|d| f[3 * a + d] * (x0[a][d] - c[d])).sum::<f64>()).sum();
+            let w: f64 = (0..x0.len())
+                .map(|a| {
+                    (0..3)
+                        .map(|d| f[3 * a + d] * (x0[a][d] - c[d]))
+                        .sum::<f64>()
+                })
+                .sum();
             assert!(w < 0.0, "{kind:?} face {face} pushes outward");
             for (t, v) in total.iter_mut().zip(&f) {
                 *t += v;

@@ -3,7 +3,8 @@
 
 use seatlab_fem::bench::hex_block;
 use seatlab_model::{
-    Boundary, Element, ElementKind, Material, MaterialLaw, Model, OgdenTerm, SolidSection, StaticParams, Step,
+    Boundary, Element, ElementKind, Material, MaterialLaw, Model, OgdenTerm, SolidSection,
+    StaticParams, Step,
 };
 
 pub fn hyperfoam(mu: f64, alpha: f64, nu: f64) -> MaterialLaw {
@@ -15,7 +16,8 @@ pub fn hyperfoam(mu: f64, alpha: f64, nu: f64) -> MaterialLaw {
 
 /// Assigns one material to every element.
 pub fn with_material(m: &mut Model, law: MaterialLaw, density: Option<f64>) {
-    m.elem_sets.insert("ALL".into(), (0..m.elements.len()).collect());
+    m.elem_sets
+        .insert("ALL".into(), (0..m.elements.len()).collect());
     m.materials.insert(
         "MAT".into(),
         Material {
@@ -79,7 +81,8 @@ pub fn tetrahedralise(m: &Model, kind: ElementKind) -> Model {
             let x = |i: usize| m.nodes[nodes[i]];
             let d = |i: usize| [x(i)[0] - x(0)[0], x(i)[1] - x(0)[1], x(i)[2] - x(0)[2]];
             let (a, b, c) = (d(1), d(2), d(3));
-            let vol = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+            let vol = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                + a[2] * (b[0] * c[1] - b[1] * c[0]);
             if vol < 0.0 {
                 nodes.swap(1, 2);
             }
@@ -88,7 +91,11 @@ pub fn tetrahedralise(m: &Model, kind: ElementKind) -> Model {
                     let key = (nodes[i].min(nodes[j]), nodes[i].max(nodes[j]));
                     let id = *mids.entry(key).or_insert_with(|| {
                         let (p, q) = (out.nodes[key.0], out.nodes[key.1]);
-                        out.nodes.push([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]);
+                        out.nodes.push([
+                            (p[0] + q[0]) / 2.0,
+                            (p[1] + q[1]) / 2.0,
+                            (p[2] + q[2]) / 2.0,
+                        ]);
                         out.node_labels.push(out.nodes.len() as i64);
                         out.nodes.len() - 1
                     });
@@ -102,7 +109,8 @@ pub fn tetrahedralise(m: &Model, kind: ElementKind) -> Model {
             });
         }
     }
-    out.elem_sets.insert("ALL".into(), (0..out.elements.len()).collect());
+    out.elem_sets
+        .insert("ALL".into(), (0..out.elements.len()).collect());
     out
 }
 
@@ -117,7 +125,9 @@ pub fn block(n: [usize; 3], l: [f64; 3], kind: ElementKind) -> Model {
 /// Nodes on the boundary of the box [0, l].
 pub fn boundary_nodes(m: &Model, l: [f64; 3]) -> Vec<usize> {
     (0..m.nodes.len())
-        .filter(|&n| (0..3).any(|d| m.nodes[n][d].abs() < 1e-9 || (m.nodes[n][d] - l[d]).abs() < 1e-9))
+        .filter(|&n| {
+            (0..3).any(|d| m.nodes[n][d].abs() < 1e-9 || (m.nodes[n][d] - l[d]).abs() < 1e-9)
+        })
         .collect()
 }
 
