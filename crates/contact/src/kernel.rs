@@ -90,6 +90,8 @@ pub struct PointInput<'a> {
     /// Stabilisation coefficient c (pressure per length of incremental relative motion).
     pub stab: f64,
     pub held_closed: bool,
+    /// Gap offset g₀ (strain-free `ADJUST` of an initial gap or overclosure): g = (x_s − x_m)·n − g₀.
+    pub gap0: f64,
 }
 
 impl PointInput<'_> {
@@ -206,7 +208,7 @@ pub fn eval<T: Real>(inp: &PointInput, q: &[T]) -> PointOutput<T> {
             (xm, n, xm_n, None, Some(c))
         }
     };
-    let gap = dot(&sub(&xs, &xm), &n);
+    let gap = dot(&sub(&xs, &xm), &n) - inp.gap0;
     let delta = sub(&sub(&xs, &lift(xs_n)), &sub(&xm, &xm_n));
     let slip = tangential(&n, &delta);
     let tau_old = tangential(&n, &lift(inp.tau_old));

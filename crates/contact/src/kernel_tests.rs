@@ -116,6 +116,7 @@ fn facet_input<'a>(q: &[f64], mu: f64, stab: f64, tau_old: [f64; 3]) -> PointInp
         tau_old,
         stab,
         held_closed: false,
+        gap0: 0.0,
     }
 }
 
@@ -159,6 +160,7 @@ fn rigid_input<'a>(master: Master<'a>, mu: f64) -> PointInput<'a> {
         tau_old: [0.1, -0.2, 0.0],
         stab: 0.0,
         held_closed: false,
+        gap0: 0.0,
     }
 }
 
@@ -277,6 +279,8 @@ fn flat_indentation_gives_the_penalty_force() {
             tau_old: [0.0; 3],
             stab: 0.0,
             held_closed: false,
+            gap0: 0.0,
+            gap0: 0.0,
         };
         let mut q = [0.0; 18];
         for a in 0..4 {

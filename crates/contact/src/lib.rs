@@ -1,13 +1,28 @@
 //! seatlab-contact: contact with friction, rigid bodies, couplings and springs.
 //!
 //! Layers (STYLE.md §4, §9): [`geom`] finds closest points and local coordinates;
-//! [`law`] turns gaps and slips into tractions; the kernels integrate tractions over
-//! contact points into residual and tangent terms through dual-number differentiation
-//! ([`scalar`]); [`rotation`] carries finite rotations of rigid bodies.
+//! [`law`] turns gaps and slips into tractions; [`kernel`] integrates the traction of one
+//! contact point into residual and tangent terms by dual-number differentiation
+//! ([`scalar`]); [`pair`] is a contact pair as a `seatlab_fem::Contribution` (search,
+//! augmented Lagrangian, chatter control, stabilisation); [`results`] gives the pressure
+//! field and totals; [`rotation`] carries finite rotations of rigid bodies.
+//!
+//! Use: `let pairs = seatlab_contact::build_pairs(&model)?;` then hand
+//! `pairs.into_iter().map(|p| Box::new(p.pair) as Box<dyn Contribution>)` to
+//! `seatlab_fem::solve_with`, keeping `p.results` to read the pressure field afterwards.
 
+pub mod build;
+pub mod error;
 pub mod geom;
 pub mod kernel;
 pub mod law;
+pub mod pair;
+pub mod results;
 pub mod rotation;
 pub mod scalar;
 pub mod surface;
+
+pub use build::{BuiltPair, ContactOptions, build_pair, build_pairs, build_pairs_with};
+pub use error::ContactError;
+pub use pair::ContactPair;
+pub use results::{PairResults, PressureField, ResultsHandle};

@@ -1,0 +1,515 @@
+//! A contact pair as a term of the Newton system: surface-to-surface (Gauss points of the
+//! slave facets) or node-to-surface contact of a slave surface against a deformable or
+//! rigid master, through `seatlab_fem::Contribution`.
+//!
+//! Per Newton iteration the pairing is searched ([`crate::geom::search`]) and each contact
+//! point evaluated by [`crate::kernel`]. "Hard" contact is enforced by augmented Lagrangian
+//! (Simo & Laursen 1992): when the solver has converged, points whose penetration exceeds
+//! the tolerance update λ ← p and the pair vetoes convergence (Uzawa loop). Points whose
+//! open/closed status flips more than [`CHATTER_FLIPS`] times in one increment are held
+//! closed (chatter control); a held point that ends in tension is released and the
+//! increment iterates again. First-touch stabilisation adds a traction −c·Δ opposing the
+//! incremental relative motion of paired points, with c ramped linearly to zero over the
+//! step (as Abaqus `*CONTACT CONTROLS, STABILIZE` does), so the step's end state is
+//! unaffected.
+
+use crate::geom::facet::project;
+use crate::geom::search::{BucketGrid, bounding_box};
+use crate::kernel::{Master, PointInput, PointOutput, RigidPlacement, eval, eval_with_tangent};
+use crate::law::{LawParams, Status};
+use crate::results::{PairResults, ResultsHandle, summarize};
+use crate::rotation;
+use crate::surface::Facet;
+use seatlab_fem::{Contribution, ContributionError, DofMap, Sink, State, Update, Verdict};
+use seatlab_model::AnalyticSurface;
+use std::collections::BTreeSet;
+
+/// Status flips of a point within one increment after which it is held closed.
+pub const CHATTER_FLIPS: u32 = 4;
+/// Augmentations per increment after which the pair accepts the remaining penetration.
+pub const MAX_AUGMENTATIONS: u32 = 25;
+
+/// The slave side: facets with their Gauss points, or nodes (unit area each).
+#[derive(Clone, Debug)]
+pub enum SlaveSide {
+    Facets(Vec<Facet>),
+    Nodes(Vec<usize>),
+}
+
+/// A rigid master: reference node and shape.
+#[derive(Clone, Debug)]
+pub enum RigidShape {
+    Facets(Vec<Facet>),
+    Analytic(AnalyticSurface),
+}
+
+/// The master side.
+#[derive(Clone, Debug)]
+pub enum MasterSide {
+    Facets(Vec<Facet>),
+    Rigid { ref_node: usize, shape: RigidShape },
+}
+
+/// How the normal constraint is enforced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Enforcement {
+    /// Augmented Lagrangian to |g| ≤ `gap_tol`.
+    Augmented { gap_tol: f64 },
+    /// Penalty only (λ = 0).
+    Penalty,
+}
+
+/// A contact point: slave facet (or node) index, local coordinates, weight.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Point {
+    pub(crate) owner: usize,
+    pub(crate) eta: [f64; 2],
+    pub(crate) weight: f64,
+    pub(crate) law: LawParams,
+    pub(crate) gap0: f64,
+}
+
+/// History and pairing of a contact point.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct PointState {
+    pub(crate) lambda: f64,
+    pub(crate) tau: [f64; 3],
+    pub(crate) status: Status,
+    /// Master facet (index; 0 for a rigid analytic master), ξ and edge flags.
+    pub(crate) pairing: Option<(usize, [f64; 2], [bool; 2])>,
+    pub(crate) flips: u32,
+    pub(crate) held: bool,
+    pub(crate) released: bool,
+}
+
+/// A contact pair contribution; build it with [`crate::build`].
+pub struct ContactPair {
+    pub(crate) name: String,
+    pub(crate) slave: SlaveSide,
+    pub(crate) master: MasterSide,
+    pub(crate) points: Vec<Point>,
+    pub(crate) enforcement: Enforcement,
+    /// Stabilisation: coefficient at the step start (pressure per length), 0 = off.
+    pub(crate) stab0: f64,
+    pub(crate) search_radius: f64,
+    pub(crate) state: Vec<PointState>,
+    pub(crate) converged: Vec<PointState>,
+    pub(crate) u_last: Vec<f64>,
+    pub(crate) pattern: BTreeSet<(usize, usize)>,
+    pub(crate) augmentations: u32,
+    pub(crate) stab_now: f64,
+    pub(crate) results: ResultsHandle,
+    pub(crate) last: PairResults,
+}
+
+fn pos(model_x: [f64; 3], u: &[f64], dofs: &DofMap, n: usize) -> [f64; 3] {
+    let r = dofs.node(n);
+    if r.is_empty() {
+        return model_x;
+    }
+    [
+        model_x[0] + u[r.start],
+        model_x[1] + u[r.start + 1],
+        model_x[2] + u[r.start + 2],
+    ]
+}
+
+impl ContactPair {
+    fn slave_nodes(&self, owner: usize) -> &[usize] {
+        match &self.slave {
+            SlaveSide::Facets(f) => f[owner].nodes(),
+            SlaveSide::Nodes(n) => std::slice::from_ref(&n[owner]),
+        }
+    }
+
+    /// Current position of a contact point.
+    fn point_position(&self, st: &State, k: usize) -> [f64; 3] {
+        let pt = &self.points[k];
+        let nodes = self.slave_nodes(pt.owner);
+        let x: Vec<[f64; 3]> = nodes
+            .iter()
+            .map(|&n| pos(st.model.nodes[n], st.u, st.dofs, n))
+            .collect();
+        match &self.slave {
+            SlaveSide::Facets(f) => {
+                crate::geom::facet::position::<f64>(f[pt.owner].kind, &x, pt.eta)
+            }
+            SlaveSide::Nodes(_) => x[0],
+        }
+    }
+
+    /// Rigid placement of the master's reference node (converged state = `u_last`).
+    fn placement(&self, st: &State, ref_node: usize) -> (RigidPlacement, [f64; 6]) {
+        let r = st.dofs.node(ref_node);
+        let take = |u: &[f64]| -> [f64; 6] { std::array::from_fn(|i| u[r.start + i]) };
+        let (now, conv) = (take(st.u), take(&self.u_last));
+        (
+            RigidPlacement {
+                x_ref: st.model.nodes[ref_node],
+                u_conv: [conv[0], conv[1], conv[2]],
+                th_conv: [conv[3], conv[4], conv[5]],
+            },
+            now,
+        )
+    }
+
+    /// Current coordinates of master facet `f`'s nodes.
+    fn master_facet_x(&self, st: &State, f: &Facet) -> Vec<[f64; 3]> {
+        match &self.master {
+            MasterSide::Facets(_) => f
+                .nodes()
+                .iter()
+                .map(|&n| pos(st.model.nodes[n], st.u, st.dofs, n))
+                .collect(),
+            MasterSide::Rigid { ref_node, .. } => {
+                let (b, now) = self.placement(st, *ref_node);
+                let th = [now[3], now[4], now[5]];
+                f.nodes()
+                    .iter()
+                    .map(|&n| {
+                        let x0 = st.model.nodes[n];
+                        let d = [x0[0] - b.x_ref[0], x0[1] - b.x_ref[1], x0[2] - b.x_ref[2]];
+                        let r = rotation::rotate(&th, &d);
+                        std::array::from_fn(|i| b.x_ref[i] + now[i] + r[i])
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    fn master_facets(&self) -> Option<&[Facet]> {
+        match &self.master {
+            MasterSide::Facets(f) => Some(f),
+            MasterSide::Rigid {
+                shape: RigidShape::Facets(f),
+                ..
+            } => Some(f),
+            MasterSide::Rigid { .. } => None,
+        }
+    }
+
+    /// Searches the closest master facet of every point at the current state.
+    fn search(&mut self, st: &State) {
+        let positions: Vec<[f64; 3]> = (0..self.points.len())
+            .map(|k| self.point_position(st, k))
+            .collect();
+        let r = self.search_radius;
+        let Some(facets) = self.master_facets() else {
+            for s in &mut self.state {
+                s.pairing = Some((0, [0.0; 2], [false; 2]));
+            }
+            return;
+        };
+        let xs: Vec<Vec<[f64; 3]>> = facets.iter().map(|f| self.master_facet_x(st, f)).collect();
+        let boxes: Vec<_> = xs.iter().map(|x| bounding_box(x)).collect();
+        let grid = BucketGrid::new(&boxes, r);
+        let mut pairings = Vec::with_capacity(positions.len());
+        for p in &positions {
+            let mut best: Option<(f64, usize, [f64; 2], [bool; 2])> = None;
+            for &f in grid.candidates(p) {
+                let pr = project(facets[f].kind, &xs[f], *p);
+                // Interior projections win over edge projections at equal distance.
+                let score = pr.dist
+                    + if pr.on_edge == [false, false] {
+                        0.0
+                    } else {
+                        1e-9 * r
+                    };
+                if pr.dist <= r && best.is_none_or(|b| score < b.0) {
+                    best = Some((score, f, pr.xi, pr.on_edge));
+                }
+            }
+            pairings.push(best.map(|b| (b.1, b.2, b.3)));
+        }
+        for (s, p) in self.state.iter_mut().zip(pairings) {
+            s.pairing = p;
+        }
+    }
+
+    /// Local DOF values, global DOF numbers and reference/converged coordinates of point k.
+    fn gather(&self, st: &State, k: usize) -> Option<Gathered> {
+        let s = &self.state[k];
+        let (mf, xi, on_edge) = s.pairing?;
+        let pt = &self.points[k];
+        let mut g = Gathered::default();
+        for &n in self.slave_nodes(pt.owner) {
+            let r = st.dofs.node(n);
+            g.dofs.extend(r.start..r.start + 3);
+            g.q.extend((0..3).map(|i| st.u[r.start + i]));
+            g.xs0.push(st.model.nodes[n]);
+            g.xsn.push(pos(st.model.nodes[n], &self.u_last, st.dofs, n));
+        }
+        g.master_facet = mf;
+        g.xi = xi;
+        g.on_edge = on_edge;
+        match &self.master {
+            MasterSide::Facets(f) => {
+                for &n in f[mf].nodes() {
+                    let r = st.dofs.node(n);
+                    g.dofs.extend(r.start..r.start + 3);
+                    g.q.extend((0..3).map(|i| st.u[r.start + i]));
+                    g.xm0.push(st.model.nodes[n]);
+                    g.xmn.push(pos(st.model.nodes[n], &self.u_last, st.dofs, n));
+                }
+            }
+            MasterSide::Rigid { ref_node, shape } => {
+                let r = st.dofs.node(*ref_node);
+                g.dofs.extend(r.start..r.start + 6);
+                g.q.extend((0..6).map(|i| st.u[r.start + i]));
+                g.body = Some(self.placement(st, *ref_node).0);
+                if let RigidShape::Facets(f) = shape {
+                    g.xm0 = f[mf].nodes().iter().map(|&n| st.model.nodes[n]).collect();
+                }
+            }
+        }
+        Some(g)
+    }
+
+    fn input<'a>(&'a self, k: usize, g: &'a Gathered) -> PointInput<'a> {
+        let pt = &self.points[k];
+        let s = &self.state[k];
+        let kind = |f: &[Facet]| f[g.master_facet].kind;
+        let master = match &self.master {
+            MasterSide::Facets(f) => Master::Facet {
+                kind: kind(f),
+                x0: &g.xm0,
+                xn: &g.xmn,
+                xi: g.xi,
+                on_edge: g.on_edge,
+            },
+            MasterSide::Rigid { shape, .. } => {
+                let body = g.body.expect("rigid master has a placement");
+                match shape {
+                    RigidShape::Facets(f) => Master::RigidFacet {
+                        kind: kind(f),
+                        x0: &g.xm0,
+                        body,
+                        xi: g.xi,
+                        on_edge: g.on_edge,
+                    },
+                    RigidShape::Analytic(surface) => Master::Analytic { surface, body },
+                }
+            }
+        };
+        PointInput {
+            slave_kind: match &self.slave {
+                SlaveSide::Facets(f) => Some(f[pt.owner].kind),
+                SlaveSide::Nodes(_) => None,
+            },
+            xs0: &g.xs0,
+            xsn: &g.xsn,
+            eta: pt.eta,
+            weight: pt.weight,
+            master,
+            law: pt.law,
+            lambda: s.lambda,
+            tau_old: self.converged[k].tau,
+            stab: self.stab_now,
+            held_closed: s.held,
+            gap0: pt.gap0,
+        }
+    }
+
+    /// Re-projects point k onto its paired facet at the current state (the pairing is kept
+    /// between searches; the closest point on that facet moves with the iterate).
+    fn reproject(&self, st: &State, k: usize, g: &mut Gathered) {
+        if let Some(f) = self.master_facets() {
+            let x = self.master_facet_x(st, &f[g.master_facet]);
+            let pr = project(f[g.master_facet].kind, &x, self.point_position(st, k));
+            g.xi = pr.xi;
+            g.on_edge = pr.on_edge;
+        }
+    }
+
+    /// Evaluates every paired point in f64 at the current state.
+    pub(crate) fn evaluate_all(&self, st: &State) -> Vec<Option<PointOutput<f64>>> {
+        (0..self.points.len())
+            .map(|k| {
+                let mut g = self.gather(st, k)?;
+                self.reproject(st, k, &mut g);
+                Some(eval::<f64>(&self.input(k, &g), &g.q))
+            })
+            .collect()
+    }
+}
+
+/// Per-point gathered data.
+#[derive(Default)]
+pub(crate) struct Gathered {
+    dofs: Vec<usize>,
+    q: Vec<f64>,
+    xs0: Vec<[f64; 3]>,
+    xsn: Vec<[f64; 3]>,
+    xm0: Vec<[f64; 3]>,
+    xmn: Vec<[f64; 3]>,
+    body: Option<RigidPlacement>,
+    master_facet: usize,
+    xi: [f64; 2],
+    on_edge: [bool; 2],
+}
+
+impl Contribution for ContactPair {
+    fn name(&self) -> String {
+        format!("contact pair {}", self.name)
+    }
+
+    fn node_dofs(&self) -> Vec<(usize, u8)> {
+        match &self.master {
+            MasterSide::Rigid { ref_node, .. } => vec![(*ref_node, 6)],
+            MasterSide::Facets(_) => Vec::new(),
+        }
+    }
+
+    fn connectivity(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
+        for &(sf, mf) in &self.pattern {
+            let mut g: Vec<usize> = Vec::new();
+            for &n in self.slave_nodes(sf) {
+                g.extend(dofs.node(n));
+            }
+            match &self.master {
+                MasterSide::Facets(f) => f[mf].nodes().iter().for_each(|&n| g.extend(dofs.node(n))),
+                MasterSide::Rigid { ref_node, .. } => g.extend(dofs.node(*ref_node)),
+            }
+            groups.push(g);
+        }
+    }
+
+    fn is_symmetric(&self) -> bool {
+        self.points.iter().all(|p| p.law.mu == 0.0) && self.stab0 == 0.0
+    }
+
+    fn begin_increment(&mut self, st: &State) {
+        self.u_last = st.u.to_vec();
+        self.state = self.converged.clone();
+        for s in &mut self.state {
+            s.flips = 0;
+            s.held = false;
+            s.released = false;
+        }
+        self.augmentations = 0;
+        self.stab_now = self.stab0 * (1.0 - (st.step_time / st.step_period).clamp(0.0, 1.0));
+    }
+
+    fn update(&mut self, st: &State) -> Result<Update, ContributionError> {
+        if self.u_last.len() != st.u.len() {
+            self.u_last = st.u_converged.to_vec();
+        }
+        let before: Vec<bool> = self
+            .state
+            .iter()
+            .map(|s| s.status != Status::Open)
+            .collect();
+        self.search(st);
+        let out = self.evaluate_all(st);
+        let mut changed = false;
+        for (k, o) in out.iter().enumerate() {
+            let closed = o.as_ref().is_some_and(|o| o.status != Status::Open);
+            let s = &mut self.state[k];
+            if closed != before[k] {
+                s.flips += 1;
+                if s.flips >= CHATTER_FLIPS && !s.released {
+                    s.held = true;
+                }
+            }
+            s.status = o.as_ref().map_or(Status::Open, |o| o.status);
+            if let Some((mf, ..)) = s.pairing {
+                changed |= self.pattern.insert((self.points[k].owner, mf));
+            }
+        }
+        Ok(if changed {
+            Update::PatternChanged
+        } else {
+            Update::Same
+        })
+    }
+
+    fn assemble(&self, st: &State, sink: &mut Sink) -> Result<(), ContributionError> {
+        let tangent = sink.wants_tangent();
+        for k in 0..self.points.len() {
+            let Some(mut g) = self.gather(st, k) else {
+                continue;
+            };
+            self.reproject(st, k, &mut g);
+            let inp = self.input(k, &g);
+            if tangent {
+                let (out, kk) = eval_with_tangent(&inp, &g.q);
+                let r: Vec<f64> = out.r[..g.q.len()].iter().map(|d| d.re).collect();
+                sink.add_block(&g.dofs, &r, &kk);
+            } else {
+                let out = eval::<f64>(&inp, &g.q);
+                sink.add_block(&g.dofs, &out.r[..g.q.len()], &[]);
+            }
+        }
+        Ok(())
+    }
+
+    fn check_convergence(&mut self, st: &State) -> Verdict {
+        let out = self.evaluate_all(st);
+        let mut release = 0;
+        for (k, o) in out.iter().enumerate() {
+            let s = &mut self.state[k];
+            if s.held && o.as_ref().is_none_or(|o| o.p < 0.0) {
+                s.held = false;
+                s.released = true;
+                release += 1;
+            }
+        }
+        if release > 0 {
+            return Verdict::Continue(format!(
+                "{}: {release} chattering point(s) released from held-closed",
+                self.name
+            ));
+        }
+        let Enforcement::Augmented { gap_tol } = self.enforcement else {
+            return Verdict::Accept;
+        };
+        let worst = out
+            .iter()
+            .flatten()
+            .filter(|o| o.p > 0.0)
+            .fold(0.0f64, |m, o| m.max(o.gap.abs()));
+        if worst <= gap_tol || self.augmentations >= MAX_AUGMENTATIONS {
+            return Verdict::Accept;
+        }
+        self.augmentations += 1;
+        for (s, o) in self.state.iter_mut().zip(&out) {
+            s.lambda = o.as_ref().map_or(0.0, |o| o.p.max(0.0));
+        }
+        Verdict::Continue(format!(
+            "{}: augmentation {} (gap {worst:.3e} > {gap_tol:.3e})",
+            self.name, self.augmentations
+        ))
+    }
+
+    fn increment_converged(&mut self, st: &State) {
+        let out = self.evaluate_all(st);
+        for (s, o) in self.state.iter_mut().zip(&out) {
+            match o {
+                Some(o) => {
+                    s.tau = o.tau;
+                    s.status = o.status;
+                    if let Enforcement::Augmented { .. } = self.enforcement {
+                        s.lambda = o.p.max(0.0);
+                    }
+                }
+                None => *s = PointState::default(),
+            }
+        }
+        self.converged = self.state.clone();
+        self.last = summarize(self, st, &out);
+        self.results.store(&self.last);
+        self.u_last = st.u.to_vec();
+    }
+
+    fn increment_cut_back(&mut self) {
+        self.state = self.converged.clone();
+    }
+
+    fn history(&self, _st: &State, out: &mut Vec<(String, f64)>) {
+        let r = &self.last;
+        out.push((format!("CFN@{}", self.name), r.normal_force));
+        out.push((format!("CFS@{}", self.name), r.shear_force));
+        out.push((format!("CAREA@{}", self.name), r.area));
+        out.push((format!("CPRESSMAX@{}", self.name), r.max_pressure));
+    }
+}
