@@ -11,7 +11,7 @@
 //! cell types as `UInt8`. Node order of VTK_HEXAHEDRON (12), VTK_TETRA (10) and
 //! VTK_QUADRATIC_TETRA (24) equals Abaqus C3D8, C3D4 and C3D10 order, so connectivity
 //! is written as stored. Symmetric tensors go out with 6 components in ParaView's order
-//! XX, YY, ZZ, XY, YZ, XZ ([`voigt_to_paraview`]).
+//! XX, YY, ZZ, XY, YZ, XZ ([`Field::tensors`]).
 
 use std::fmt::Write as _;
 use std::io::Write;
@@ -61,19 +61,15 @@ impl Field {
         }
     }
 
-    /// Symmetric tensors given in Abaqus/Voigt order (11, 22, 33, 12, 13, 23).
+    /// Symmetric tensors in the order 11, 22, 33, 12, 23, 13 (that of `seatlab-fem` and
+    /// of ParaView's XX, YY, ZZ, XY, YZ, XZ), tensor (not engineering) shear components.
     pub fn tensors(name: &str, v: &[[f64; 6]]) -> Self {
         Field {
             name: name.into(),
             components: 6,
-            values: v.iter().flat_map(|t| voigt_to_paraview(*t)).collect(),
+            values: v.iter().flatten().copied().collect(),
         }
     }
-}
-
-/// Abaqus order (11, 22, 33, 12, 13, 23) → ParaView order (XX, YY, ZZ, XY, YZ, XZ).
-pub fn voigt_to_paraview(t: [f64; 6]) -> [f64; 6] {
-    [t[0], t[1], t[2], t[3], t[5], t[4]]
 }
 
 /// A frame to write: points, cells and fields.

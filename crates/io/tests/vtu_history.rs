@@ -61,8 +61,8 @@ fn vtu_parses_back_to_the_same_mesh_and_fields() {
         u.iter().flatten().copied().collect::<Vec<_>>()
     );
     assert_eq!(arr("S").attribute("NumberOfComponents"), Some("6"));
-    // Abaqus order 11,22,33,12,13,23 → ParaView XX,YY,ZZ,XY,YZ,XZ.
-    assert_eq!(numbers(arr("S"))[..6], [1.0, 2.0, 3.0, 4.0, 6.0, 5.0]);
+    // Order 11,22,33,12,23,13 = ParaView's XX,YY,ZZ,XY,YZ,XZ, written as given.
+    assert_eq!(numbers(arr("S")), s.iter().flatten().copied().collect::<Vec<_>>());
     let pts = doc
         .descendants()
         .find(|n| n.has_tag_name("Points"))
