@@ -1,17 +1,71 @@
-//! Eigen-decomposition of a symmetric 3×3 matrix by the cyclic Jacobi method (Golub & Van Loan
-//! 2013, *Matrix Computations*, 4th ed., Alg. 8.5.2 with the 2×2 Schur step of Alg. 8.5.1).
+//! Eigen-decomposition of the symmetric 3×3 matrix **C** for the spectral laws.
 //!
-//! Each rotation annihilates one off-diagonal entry; convergence is quadratic, so a 3×3 matrix
-//! needs a handful of sweeps. Jacobi is accurate to round-off in every eigenvalue relative to
-//! ‖A‖ and returns an orthogonal eigenvector matrix also for (nearly) repeated eigenvalues,
-//! which is what the spectral laws need. For **C** = **F**ᵀ**F** (≈ 3.4 sweeps on average at
-//! F = I + 0.3·random) it measured 1.3–1.5× faster than nalgebra's general `SymmetricEigen`.
+//! Well-separated spectra use Smith's closed form (Smith 1961, *Comm. ACM* 4:168) with
+//! cross-product eigenvectors — the hybrid strategy of Kopp 2008 (*Int. J. Mod. Phys. C*
+//! 19:523). Clustered spectra (the reference state, uniaxial and equibiaxial states, where two or
+//! three stretches coincide) go to the cyclic Jacobi method (Golub & Van Loan 2013, *Matrix
+//! Computations*, 4th ed., Alg. 8.5.2 with the 2×2 Schur step of Alg. 8.5.1), which is accurate to
+//! round-off relative to ‖A‖ and returns an orthogonal eigenvector matrix for (nearly) repeated
+//! eigenvalues. Residual errors of eigenvectors inside a near-degenerate pair do not matter: they
+//! enter **S** and ℂ multiplied by S_a − S_b = O(c_a − c_b).
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Vector3};
 
 /// Eigenvalues d and orthogonal eigenvectors V (columns) of the symmetric matrix `a`:
 /// a = V diag(d) Vᵀ. Only the upper triangle of `a` is read.
 pub(crate) fn sym_eigen3(a: &Matrix3<f64>) -> ([f64; 3], Matrix3<f64>) {
+    analytic(a).unwrap_or_else(|| jacobi(a))
+}
+
+/// Smith's closed form for the eigenvalues of the shifted matrix B = A − q I, q = tr A / 3:
+/// p = (tr B²/6)^½, r = det(B/p)/2, φ = acos(r)/3, d = q + 2p cos(φ + 2πk/3); eigenvectors of
+/// the outer eigenvalues as the largest cross product of two rows of A − dI, the third by
+/// orthogonality. `None` (use Jacobi) when two eigenvalues are close — p < 10⁻⁵|q| or
+/// |r| > 1 − 10⁻⁶ — where acos and the cross products lose accuracy.
+fn analytic(a: &Matrix3<f64>) -> Option<([f64; 3], Matrix3<f64>)> {
+    let (a01, a02, a12) = (a[(0, 1)], a[(0, 2)], a[(1, 2)]);
+    let q = (a[(0, 0)] + a[(1, 1)] + a[(2, 2)]) / 3.0;
+    let (b00, b11, b22) = (a[(0, 0)] - q, a[(1, 1)] - q, a[(2, 2)] - q);
+    let p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (a01 * a01 + a02 * a02 + a12 * a12);
+    let p = (p2 / 6.0).sqrt();
+    if !(p >= 1e-5 * q.abs()) || p == 0.0 {
+        return None;
+    }
+    let det_b = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
+        + a02 * (a01 * a12 - b11 * a02);
+    let r = det_b / (2.0 * p * p * p);
+    if !(r.abs() <= 1.0 - 1e-6) {
+        return None;
+    }
+    let phi = r.acos() / 3.0;
+    let hi = q + 2.0 * p * phi.cos();
+    let lo = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
+    let mid = 3.0 * q - hi - lo;
+    let v_hi = null_vector(a, hi)?;
+    let v_lo = null_vector(a, lo)?;
+    let v_lo = (v_lo - v_lo.dot(&v_hi) * v_hi).normalize();
+    let v_mid = v_lo.cross(&v_hi);
+    Some(([hi, mid, lo], Matrix3::from_columns(&[v_hi, v_mid, v_lo])))
+}
+
+/// Unit vector spanning the null space of A − wI (w a simple eigenvalue): the largest cross
+/// product of two of its rows.
+fn null_vector(a: &Matrix3<f64>, w: f64) -> Option<Vector3<f64>> {
+    let row = |i: usize| {
+        let mut r: Vector3<f64> = a.row(i).transpose();
+        r[i] -= w;
+        r
+    };
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let best = [r0.cross(&r1), r0.cross(&r2), r1.cross(&r2)]
+        .into_iter()
+        .max_by(|x, y| x.norm_squared().total_cmp(&y.norm_squared()))?;
+    let n = best.norm();
+    (n > 0.0 && n.is_finite()).then(|| best / n)
+}
+
+/// The cyclic Jacobi method, for the clustered spectra the closed form leaves alone.
+fn jacobi(a: &Matrix3<f64>) -> ([f64; 3], Matrix3<f64>) {
     let mut m = Matrix3::from_fn(|i, j| if i <= j { a[(i, j)] } else { a[(j, i)] });
     let mut v = Matrix3::identity();
     for _ in 0..32 {
@@ -28,11 +82,11 @@ pub(crate) fn sym_eigen3(a: &Matrix3<f64>) -> ([f64; 3], Matrix3<f64>) {
 
 /// One Jacobi rotation J(p, q, θ) with m ← Jᵀ m J zeroing m_pq, and v ← v J; false (and
 /// m_pq set to 0) when m_pq is already negligible, |m_pq| ≤ ε/2 √|m_pp m_qq| (the relative
-/// criterion of Demmel & Veselić 1992) or below the underflow threshold.
+/// criterion of Demmel & Veselić 1992).
 fn rotate(m: &mut Matrix3<f64>, v: &mut Matrix3<f64>, p: usize, q: usize) -> bool {
     let apq = m[(p, q)];
-    let small = 0.5 * f64::EPSILON * (m[(p, p)] * m[(q, q)]).abs().sqrt();
-    if apq.abs() <= small.max(f64::MIN_POSITIVE) {
+    // |m_pq| ≤ ε/2 √|m_pp m_qq|, squared (no square root)
+    if apq * apq <= 0.25 * f64::EPSILON * f64::EPSILON * (m[(p, p)] * m[(q, q)]).abs() {
         m[(p, q)] = 0.0;
         m[(q, p)] = 0.0;
         return false;
@@ -68,10 +122,18 @@ fn rotate(m: &mut Matrix3<f64>, v: &mut Matrix3<f64>, p: usize, q: usize) -> boo
 #[cfg(test)]
 mod tests {
     use super::sym_eigen3;
+    use super::{analytic, jacobi};
     use nalgebra::{Matrix3, Rotation3, Vector3};
 
     fn check(a: &Matrix3<f64>, expected: Option<[f64; 3]>) {
-        let (d, v) = sym_eigen3(a);
+        check_with(sym_eigen3(a), a, expected);
+        check_with(jacobi(a), a, expected);
+        if let Some(r) = analytic(a) {
+            check_with(r, a, expected);
+        }
+    }
+
+    fn check_with((d, v): ([f64; 3], Matrix3<f64>), a: &Matrix3<f64>, expected: Option<[f64; 3]>) {
         let back = v * Matrix3::from_diagonal(&Vector3::from(d)) * v.transpose();
         let scale = a.norm();
         assert!(
@@ -108,6 +170,11 @@ mod tests {
             check(&a, Some(e));
         }
         check(&Matrix3::identity(), Some([1.0; 3]));
+        // which path: the closed form for separated spectra, Jacobi for clusters
+        let sep = r * Matrix3::from_diagonal(&Vector3::new(0.09, 1.0, 2.3)) * r.transpose();
+        assert!(analytic(&sep).is_some());
+        let pair = r * Matrix3::from_diagonal(&Vector3::new(0.64, 0.64, 1.69)) * r.transpose();
+        assert!(analytic(&pair).is_none() && analytic(&Matrix3::identity()).is_none());
         check(
             &Matrix3::new(2.0, 1e-200, 0.0, 1e-200, 2.0, 0.0, 0.0, 0.0, 1.0),
             Some([2.0, 2.0, 1.0]),
