@@ -28,13 +28,13 @@ fn analytic(a: &Matrix3<f64>) -> Option<([f64; 3], Matrix3<f64>)> {
     let (b00, b11, b22) = (a[(0, 0)] - q, a[(1, 1)] - q, a[(2, 2)] - q);
     let p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (a01 * a01 + a02 * a02 + a12 * a12);
     let p = (p2 / 6.0).sqrt();
-    if !(p >= 1e-5 * q.abs()) || p == 0.0 {
+    if p.is_nan() || p < 1e-5 * q.abs() || p == 0.0 {
         return None;
     }
     let det_b = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
         + a02 * (a01 * a12 - b11 * a02);
     let r = det_b / (2.0 * p * p * p);
-    if !(r.abs() <= 1.0 - 1e-6) {
+    if r.is_nan() || r.abs() > 1.0 - 1e-6 {
         return None;
     }
     let phi = r.acos() / 3.0;
