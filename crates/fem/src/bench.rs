@@ -3,10 +3,11 @@
 //! and the peak memory (VmHWM of /proc/self/status). `seatlab bench fem` exposes it.
 //!
 //! The block is n_x × n_y × n_z Hex8 elements of a 100 × 100 × 50 mm specimen (ISO 3386-1
-//! geometry), bottom face fixed in z (one corner line pinned against rigid motion), top
-//! face pressed down 30 % of the height in one NLGEOM step. Material: one-term hyperfoam with
-//! μ₁ = 0.03 MPa, α₁ = 8, ν₁ = 0 (the engineering placeholder range of
-//! `shared/reference/domain-facts.md` §5.1: E₀ = 2μ₁ = 60 kPa).
+//! geometry) glued to rigid platens (bottom fixed, top fixed laterally) and pressed down 30 %
+//! of its height in one NLGEOM step, so that it barrels (inhomogeneous: Newton has real work).
+//! Material: one-term hyperfoam with μ₁ = 0.03 MPa, α₁ = 8, ν₁ = 0.2 (modulus in the
+//! engineering placeholder range of `shared/reference/domain-facts.md` §5.1; ν₁ > 0 because
+//! with ν = 0 the glued block deforms homogeneously).
 
 use crate::driver::solve;
 use crate::error::SolveError;
@@ -98,7 +99,7 @@ pub fn foam_block_model(target_dofs: usize) -> Model {
                     mu: 0.03,
                     alpha: 8.0,
                 }],
-                nu: vec![0.0],
+                nu: vec![0.2],
             }),
             density: None,
         },
@@ -116,9 +117,8 @@ pub fn foam_block_model(target_dofs: usize) -> Model {
         op: Default::default(),
     };
     let boundaries = vec![
-        bc("BOTTOM", 3, 3, 0.0),
-        bc("ORIGIN", 1, 2, 0.0),
-        bc("XLINE", 2, 2, 0.0),
+        bc("BOTTOM", 1, 3, 0.0),
+        bc("TOP", 1, 2, 0.0),
         bc("TOP", 3, 3, -15.0),
     ];
     m.steps.push(Step {

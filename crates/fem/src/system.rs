@@ -368,28 +368,48 @@ impl<'m> System<'m> {
             }
         }
         let Some(ke) = ke else { return };
-        for j in 0..nd {
-            let gj = gdof(j);
-            let ec = self.eq[gj];
-            if ec == PRESCRIBED {
-                if let Some(d) = dup
-                    && d[gj] != 0.0
-                {
-                    for i in 0..nd {
-                        let er = self.eq[gdof(i)];
-                        if er != PRESCRIBED {
-                            unsafe { rhs.add(er, -ke[i * nd + j] * d[gj]) };
+        let nn = nd / 3;
+        for b in 0..nn {
+            let gb = self.dofs.node(nodes[b]).start;
+            // Prescribed columns: −K_fp Δu_p into the right-hand side.
+            if let Some(d) = dup {
+                for k in 0..3 {
+                    if self.eq[gb + k] == PRESCRIBED && d[gb + k] != 0.0 {
+                        for i in 0..nd {
+                            let er = self.eq[gdof(i)];
+                            if er != PRESCRIBED {
+                                unsafe { rhs.add(er, -ke[i * nd + 3 * b + k] * d[gb + k]) };
+                            }
                         }
                     }
                 }
-                continue;
             }
-            for i in 0..nd {
-                let er = self.eq[gdof(i)];
-                if er != PRESCRIBED
-                    && let Some(p) = self.pattern.find(er, ec)
-                {
-                    unsafe { vals.add(p, ke[i * nd + j]) };
+            let Some(c0) = (0..3).map(|k| self.eq[gb + k]).find(|&e| e != PRESCRIBED) else {
+                continue;
+            };
+            for a in 0..nn {
+                let ga = self.dofs.node(nodes[a]).start;
+                let Some(r0) = (0..3).map(|i| self.eq[ga + i]).find(|&e| e != PRESCRIBED) else {
+                    continue;
+                };
+                // All columns of node b share one row structure, in which node a's free rows
+                // are consecutive: one search per node pair.
+                let Some(p0) = self.pattern.find(r0, c0) else {
+                    continue;
+                };
+                let off = p0 - self.pattern.colptr[c0];
+                for k in 0..3 {
+                    let ec = self.eq[gb + k];
+                    if ec == PRESCRIBED {
+                        continue;
+                    }
+                    let base = self.pattern.colptr[ec] + off;
+                    for i in 0..3 {
+                        let er = self.eq[ga + i];
+                        if er != PRESCRIBED {
+                            unsafe { vals.add(base + er - r0, ke[(3 * a + i) * nd + 3 * b + k]) };
+                        }
+                    }
                 }
             }
         }

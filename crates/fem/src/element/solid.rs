@@ -291,7 +291,6 @@ pub fn internal(
     });
     let ng = points(inp, &mut pts)?;
     let centre = centre_state(inp)?;
-    let fbar = centre.is_some();
     for (q, p) in pts[..ng].iter().enumerate() {
         let st = point_state(inp, p, q, centre.as_ref(), k.is_some())?;
         let tr = st.tau.trace();
@@ -313,8 +312,9 @@ pub fn internal(
         }
         let tb: [Vector3<f64>; MAX_NODES] = std::array::from_fn(|a| st.tau * st.b[a]);
         let geo = inp.nlgeom;
+        // K is symmetric (the Hessian of Σ W w J₀): fill the blocks b ≥ a and mirror them.
         for a in 0..nn {
-            for b in 0..nn {
+            for b in a..nn {
                 let btb = st.b[a].dot(&tb[b]);
                 for i in 0..3 {
                     for kk in 0..3 {
@@ -326,20 +326,23 @@ pub fn internal(
                             if i == kk {
                                 v += btb;
                             }
-                            if fbar {
+                            if let Some((b0, _)) = centre.as_ref() {
                                 let (ha, hb) = (st.h[a][i], st.h[b][kk]);
                                 v +=
                                     2.0 * hb * tb[a][i] + 2.0 * ha * tb[b][kk] + 2.0 * ha * hb * tr;
-                                let (b0a, b0b) = (
-                                    &centre.as_ref().unwrap().0[a],
-                                    &centre.as_ref().unwrap().0[b],
-                                );
-                                v += tr / 3.0 * (st.b[b][i] * st.b[a][kk] - b0b[i] * b0a[kk]);
+                                v += tr / 3.0 * (st.b[b][i] * st.b[a][kk] - b0[b][i] * b0[a][kk]);
                             }
                         }
                         k[(3 * a + i) * nd + 3 * b + kk] += v * p.wj;
                     }
                 }
+            }
+        }
+    }
+    if let Some(k) = k {
+        for r in 0..nd {
+            for c in 0..r {
+                k[r * nd + c] = k[c * nd + r];
             }
         }
     }
