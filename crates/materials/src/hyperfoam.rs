@@ -14,7 +14,7 @@
 //! equal stretches. Small-strain moduli: μ₀ = Σμᵢ, K₀ = Σ 2μᵢ(1/3 + βᵢ) (Abaqus Theory 4.6.1).
 //! Units: μᵢ in stress units; αᵢ, νᵢ dimensionless.
 
-use crate::spectral::{self, PAIRS, Spectral, divided_power};
+use crate::spectral::{self, Logs, PAIRS, Spectral};
 use crate::{
     Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response, Stress,
 };
@@ -113,10 +113,11 @@ impl Hyperfoam {
     fn spectral(&self, c: &[f64; 3], j: f64) -> Spectral {
         let mut sp = Spectral::zero();
         let ln_j = j.ln();
+        let logs = Logs::new(c);
         for t in self.terms() {
             let (mu, al, be) = (t.mu, t.alpha, t.beta);
             let k = 2.0 * mu / al;
-            let pw = c.map(|ca| ca.powf(0.5 * al));
+            let pw = logs.pow(0.5 * al);
             // (J^(−αβ) − 1)/β, and its β → 0 limit −α ln J
             let vol = if be == 0.0 {
                 -al * ln_j
@@ -128,8 +129,9 @@ impl Hyperfoam {
                 sp.s[a] += k * pw[a] / c[a];
                 sp.m[(a, a)] += k * (al - 2.0) * pw[a] / (c[a] * c[a]);
             }
-            for (g, &(a, b)) in sp.g.iter_mut().zip(PAIRS.iter()) {
-                *g += k * divided_power(c[a], c[b], 0.5 * al - 1.0);
+            for (kp, &(_, b)) in PAIRS.iter().enumerate() {
+                let y = pw[b] / (c[b] * c[b]); // c_b^(α/2 − 2)
+                sp.g[kp] += k * logs.divided_power(kp, 0.5 * al - 1.0, y);
             }
             // Volumetric part U = 2μ/α² vol: q = J U′ = −k b, r = J U′ + J² U″ = k α β b.
             let b = (-al * be * ln_j).exp();

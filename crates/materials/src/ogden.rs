@@ -16,7 +16,7 @@
 //!
 //! Convention: D₁ > 0 is required (no incompressible limit); a zero Dₖ for k ≥ 2 omits that term.
 
-use crate::spectral::{self, PAIRS, Spectral, divided_power};
+use crate::spectral::{self, Logs, PAIRS, Spectral};
 use crate::{
     Hyperelastic, MAX_TERMS, MaterialError, Matrix3, Moduli, PrincipalResponse, Response, Stress,
 };
@@ -101,11 +101,12 @@ impl Ogden {
 
     fn spectral(&self, c: &[f64; 3], j: f64) -> Spectral {
         let mut sp = Spectral::zero();
+        let (logs, ln_j) = (Logs::new(c), j.ln());
         for t in &self.terms[..self.n] {
             let (mu, al) = (t.mu, t.alpha);
             let (k, p) = (2.0 * mu / al, 0.5 * al - 1.0);
-            let jm = j.powf(-al / 3.0);
-            let pw = c.map(|ca| ca.powf(0.5 * al));
+            let jm = (-al / 3.0 * ln_j).exp();
+            let pw = logs.pow(0.5 * al);
             let big_p = pw[0] + pw[1] + pw[2];
             let cp = [pw[0] / c[0], pw[1] / c[1], pw[2] / c[2]];
             sp.w += 2.0 * mu / (al * al) * (jm * big_p - 3.0);
@@ -118,8 +119,9 @@ impl Ogden {
                 }
                 sp.m[(a, a)] += 2.0 * k * jm * (p * cp[a] / c[a] + big_p / (3.0 * c[a] * c[a]));
             }
-            for (g, &(a, b)) in sp.g.iter_mut().zip(PAIRS.iter()) {
-                *g += k * jm * (divided_power(c[a], c[b], p) + big_p / (3.0 * c[a] * c[b]));
+            for (kp, &(a, b)) in PAIRS.iter().enumerate() {
+                let dd = logs.divided_power(kp, p, pw[b] / (c[b] * c[b]));
+                sp.g[kp] += k * jm * (dd + big_p / (3.0 * c[a] * c[b]));
             }
         }
         // U = Σ (J − 1)^(2k)/Dₖ, U′ = Σ 2k (J − 1)^(2k−1)/Dₖ, U″ = Σ 2k(2k − 1)(J − 1)^(2k−2)/Dₖ

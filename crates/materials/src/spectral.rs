@@ -16,7 +16,7 @@
 //!
 //! G_ab is never formed as a difference quotient. Each law writes it in closed form, in which the
 //! only divided difference left is that of a power, (c_a^p − c_b^p)/(c_a − c_b), evaluated by
-//! [`divided_power`] without cancellation. At c_a = c_b it equals its limit p c^(p−1): this is
+//! [`Logs::divided_power`] without cancellation. At c_a = c_b it equals its limit p c^(p−1): this is
 //! exactly the L'Hôpital limit G_ab → ½(M_bb − M_ab) of Holzapfel 2000, eq. 6.200, so the
 //! tangent is exact at equal and at nearly equal stretches, with no perturbation.
 
@@ -75,15 +75,38 @@ impl Spectral {
     }
 }
 
-/// (x^p − y^p)/(x − y) for x, y > 0, exact in the limit x → y (= p y^(p−1)).
-///
-/// Written as y^(p−1) · expm1(p ln(1 + d))/d with d = (x − y)/y, which has no cancellation.
-pub(crate) fn divided_power(x: f64, y: f64, p: f64) -> f64 {
-    let d = (x - y) / y;
-    if d == 0.0 {
-        p * y.powf(p - 1.0)
-    } else {
-        y.powf(p - 1.0) * (p * d.ln_1p()).exp_m1() / d
+/// Logarithms shared by all terms of a law at one point: ln c_a, and for each pair (a, b) of
+/// [`PAIRS`] d = (c_a − c_b)/c_b and ln(1 + d) = ln(c_a/c_b).
+pub(crate) struct Logs {
+    ln_c: [f64; 3],
+    d: [f64; 3],
+    ln_1p_d: [f64; 3],
+}
+
+impl Logs {
+    pub(crate) fn new(c: &[f64; 3]) -> Self {
+        let d = PAIRS.map(|(a, b)| (c[a] - c[b]) / c[b]);
+        Logs {
+            ln_c: c.map(f64::ln),
+            d,
+            ln_1p_d: d.map(f64::ln_1p),
+        }
+    }
+
+    /// c_a^e = exp(e ln c_a), a = 0, 1, 2.
+    pub(crate) fn pow(&self, e: f64) -> [f64; 3] {
+        self.ln_c.map(|l| (e * l).exp())
+    }
+
+    /// (c_a^p − c_b^p)/(c_a − c_b) for pair k = (a, b), given y = c_b^(p−1): written as
+    /// y · expm1(p ln(1 + d))/d, which has no cancellation, and equal to its limit p y at d = 0.
+    pub(crate) fn divided_power(&self, k: usize, p: f64, y: f64) -> f64 {
+        let d = self.d[k];
+        if d == 0.0 {
+            p * y
+        } else {
+            y * (p * self.ln_1p_d[k]).exp_m1() / d
+        }
     }
 }
 
@@ -173,20 +196,25 @@ fn checked(sp: Spectral, c: &[f64; 3]) -> Result<Spectral, MaterialError> {
 
 #[cfg(test)]
 mod tests {
-    use super::divided_power;
+    use super::{Logs, PAIRS};
 
     #[test]
     fn divided_power_matches_quotient_and_limit() {
         for &p in &[-3.5, -1.0, 0.5, 2.0, 9.0] {
+            let divided = |x: f64, y: f64| {
+                let logs = Logs::new(&[x, y, 1.0]);
+                assert_eq!(PAIRS[0], (0, 1));
+                logs.divided_power(0, p, y.powf(p - 1.0))
+            };
             let (x, y) = (1.7_f64, 0.6_f64);
             let q = (x.powf(p) - y.powf(p)) / (x - y);
-            assert!((divided_power(x, y, p) - q).abs() <= 1e-13 * q.abs());
+            assert!((divided(x, y) - q).abs() <= 1e-13 * q.abs());
             let lim = p * y.powf(p - 1.0);
-            assert!((divided_power(y, y, p) - lim).abs() <= 1e-15 * lim.abs());
+            assert!((divided(y, y) - lim).abs() <= 1e-15 * lim.abs());
             // near the limit: first-order Taylor value, which the quotient cannot resolve
             let x = y * (1.0 + 1e-12);
             let t = lim + 0.5 * p * (p - 1.0) * y.powf(p - 2.0) * (x - y);
-            assert!((divided_power(x, y, p) - t).abs() <= 1e-14 * lim.abs());
+            assert!((divided(x, y) - t).abs() <= 1e-14 * lim.abs());
         }
     }
 }
