@@ -24,10 +24,13 @@
 //! [`Law`] is the closed set of them, built from [`seatlab_model::MaterialLaw`] with validated
 //! parameters ([`Law::from_model`]). Units are those of the parameters (consistent units).
 //! The [`homogeneous`] module gives closed-form/semi-analytic homogeneous responses
-//! (uniaxial, equibiaxial, planar, volumetric) for material fitting and verification.
+//! (uniaxial, equibiaxial, planar, volumetric) for material fitting and verification, and
+//! [`evaluation`] the Abaqus-style material evaluation (initial moduli, Drucker stability
+//! limits, stress–strain curves).
 
 mod eigen;
 mod error;
+pub mod evaluation;
 pub mod homogeneous;
 mod hyperfoam;
 mod law;
