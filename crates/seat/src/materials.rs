@@ -91,17 +91,28 @@ pub fn card_to_material(name: &str, card: &MaterialCard) -> Result<Material, Sea
     if let Some(d) = card.density.filter(|d| d.is_nan() || *d < 0.0) {
         return Err(bad(format!("density must be >= 0, got {d}")));
     }
+    let mut terms: Vec<OgdenTerm> =
+        h.mu.iter()
+            .zip(&h.alpha)
+            .map(|(&mu, &alpha)| OgdenTerm { mu, alpha })
+            .collect();
+    let mut nu = h.nu.clone();
+    if n == 1 {
+        // CalculiX 2.20 aborts on `*HYPERFOAM, N=1` (checked on a one-element deck and on the
+        // ISO 3386 block of verification/ccx); W is linear in μ at fixed α and ν, so two equal
+        // terms of μ/2 are the same material and run in both codes.
+        terms = vec![
+            OgdenTerm {
+                mu: 0.5 * h.mu[0],
+                alpha: h.alpha[0]
+            };
+            2
+        ];
+        nu = vec![h.nu[0]; 2];
+    }
     Ok(Material {
         name: name.to_ascii_uppercase(),
-        law: Some(MaterialLaw::Hyperfoam {
-            terms: h
-                .mu
-                .iter()
-                .zip(&h.alpha)
-                .map(|(&mu, &alpha)| OgdenTerm { mu, alpha })
-                .collect(),
-            nu: h.nu.clone(),
-        }),
+        law: Some(MaterialLaw::Hyperfoam { terms, nu }),
         density: card.density,
     })
 }

@@ -79,6 +79,30 @@ impl Density {
     }
 }
 
+/// The region element sets, each element in exactly one; the index is the `REGION` cell value of the
+/// VTU output.
+pub const REGIONS: [&str; 8] = [
+    "CUSHION_INSERT",
+    "CUSHION_LATERAL",
+    "CUSHION_COVER",
+    "CUSHION_SUSPENSION",
+    "BACKREST_INSERT",
+    "BACKREST_LATERAL",
+    "BACKREST_COVER",
+    "BACKREST_SUSPENSION",
+];
+
+/// Region index ([`REGIONS`]) of every element of a seat model.
+pub fn element_regions(model: &Model) -> Vec<f64> {
+    let mut r = vec![f64::NAN; model.elements.len()];
+    for (k, name) in REGIONS.iter().enumerate() {
+        for &e in model.elem_sets.get(*name).into_iter().flatten() {
+            r[e] = k as f64;
+        }
+    }
+    r
+}
+
 /// Gravity (mm/s²) of the self-weight step.
 pub const GRAVITY: f64 = 9810.0;
 

@@ -110,33 +110,21 @@ fn set_quality(model: &Model, elems: &[usize], sj: &[f64], ar: &[f64]) -> SetQua
     }
 }
 
+/// `measure` of every Hex8 element of a model (1 for other element kinds, which are not assessed).
+pub fn per_element(model: &Model, measure: fn(&[[f64; 3]; 8]) -> f64) -> Vec<f64> {
+    (0..model.elements.len())
+        .map(|e| match model.elements[e].kind {
+            ElementKind::Hex8 | ElementKind::Hex8FBar => measure(&corners(model, e)),
+            _ => 1.0,
+        })
+        .collect()
+}
+
 /// Quality report of a model's Hex8 elements (other element kinds are not assessed and count as 1).
 pub fn report(model: &Model) -> QualityReport {
-    let hex = |e: usize| {
-        matches!(
-            model.elements[e].kind,
-            ElementKind::Hex8 | ElementKind::Hex8FBar
-        )
-    };
     let n = model.elements.len();
-    let sj: Vec<f64> = (0..n)
-        .map(|e| {
-            if hex(e) {
-                hex_scaled_jacobian(&corners(model, e))
-            } else {
-                1.0
-            }
-        })
-        .collect();
-    let ar: Vec<f64> = (0..n)
-        .map(|e| {
-            if hex(e) {
-                hex_aspect_ratio(&corners(model, e))
-            } else {
-                1.0
-            }
-        })
-        .collect();
+    let sj = per_element(model, hex_scaled_jacobian);
+    let ar = per_element(model, hex_aspect_ratio);
     let all: Vec<usize> = (0..n).collect();
     QualityReport {
         nodes: model.nodes.len(),
