@@ -18,7 +18,7 @@ use std::collections::BTreeSet;
 pub struct ContactOptions {
     /// Penalty factor s in ε_N = s·E₀/h (default 10).
     pub penalty_factor: f64,
-    /// Augmented-Lagrangian gap tolerance as a fraction of the mean slave facet size (1e-3).
+    /// Augmented-Lagrangian gap tolerance as a fraction of the mean slave facet size (1e-4).
     pub gap_tolerance: f64,
     /// Initial penetration accepted without `ADJUST`, fraction of the facet size (1e-3).
     pub initial_penetration: f64,
@@ -32,7 +32,7 @@ impl Default for ContactOptions {
     fn default() -> Self {
         ContactOptions {
             penalty_factor: 10.0,
-            gap_tolerance: 1e-3,
+            gap_tolerance: 1e-4,
             initial_penetration: 1e-3,
             gauss_order: 3,
             stabilize_scale: 1e-2,

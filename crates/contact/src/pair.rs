@@ -374,8 +374,10 @@ impl Contribution for ContactPair {
         }
     }
 
+    /// Never: even frictionless, the consistent tangent of a traction integrated over the
+    /// current slave area (∂(w J)/∂x) and of a curved master is unsymmetric.
     fn is_symmetric(&self) -> bool {
-        self.points.iter().all(|p| p.law.mu == 0.0) && self.stab0 == 0.0
+        false
     }
 
     fn begin_increment(&mut self, st: &State) {

@@ -1,0 +1,177 @@
+//! Model builders shared by the contact verification tests.
+#![allow(dead_code)] // each test binary uses a subset of the helpers
+
+use seatlab_contact::{BuiltPair, ResultsHandle, build_pairs};
+use seatlab_fem::{Contribution, Recorder, SolveInfo, SolverParams, solve_with};
+use seatlab_model::{
+    AnalyticSurface, Boundary, ContactFormulation, ContactPair, FaceRef, Friction, Material,
+    MaterialLaw, Model, NormalBehavior, RigidBody, SolidSection, StaticParams, Step, Surface,
+    SurfaceInteraction,
+};
+
+pub fn with_material(m: &mut Model, law: MaterialLaw) {
+    m.elem_sets
+        .insert("ALL".into(), (0..m.elements.len()).collect());
+    m.materials.insert(
+        "MAT".into(),
+        Material {
+            name: "MAT".into(),
+            law: Some(law),
+            density: None,
+        },
+    );
+    m.sections = vec![SolidSection {
+        elset: "ALL".into(),
+        material: "MAT".into(),
+    }];
+}
+
+pub fn bc(nodes: Vec<usize>, first: u8, last: u8, value: f64) -> Boundary {
+    Boundary {
+        nodes,
+        first,
+        last,
+        value,
+        amplitude: None,
+        op: Default::default(),
+    }
+}
+
+pub fn step(nlgeom: bool, initial: f64, boundaries: Vec<Boundary>) -> Step {
+    Step {
+        name: "S".into(),
+        nlgeom,
+        max_increments: 200,
+        static_params: StaticParams {
+            initial,
+            total: 1.0,
+            min: 1e-6,
+            max: 1.0,
+            direct: false,
+        },
+        boundaries,
+        ..Default::default()
+    }
+}
+
+/// Element faces of `m` whose nodes all satisfy `on` (hexahedra faces S1..S6).
+pub fn faces_where(m: &Model, on: impl Fn([f64; 3]) -> bool) -> Vec<FaceRef> {
+    const HEX: [[usize; 4]; 6] = [
+        [0, 1, 2, 3],
+        [4, 7, 6, 5],
+        [0, 4, 5, 1],
+        [1, 5, 6, 2],
+        [2, 6, 7, 3],
+        [3, 7, 4, 0],
+    ];
+    let mut out = Vec::new();
+    for (e, el) in m.elements.iter().enumerate() {
+        for (f, face) in HEX.iter().enumerate() {
+            if face.iter().all(|&i| on(m.nodes[el.nodes[i]])) {
+                out.push(FaceRef {
+                    elem: e,
+                    face: f as u8 + 1,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Adds a rigid analytical plane carried by a new reference node at `x_ref`, a surface
+/// interaction and a contact pair slave → plane. Returns the reference node index.
+pub fn add_rigid_plane(
+    m: &mut Model,
+    slave: &str,
+    point: [f64; 3],
+    normal: [f64; 3],
+    x_ref: [f64; 3],
+    normal_behavior: NormalBehavior,
+    mu: Option<f64>,
+) -> usize {
+    let r = m.nodes.len();
+    m.nodes.push(x_ref);
+    m.node_labels.push(r as i64 + 1);
+    let ia = &mut m.interactions;
+    ia.analytic_surfaces
+        .insert("PLANE".into(), AnalyticSurface::Plane { point, normal });
+    ia.rigid_bodies.push(RigidBody {
+        ref_node: r,
+        elset: None,
+        nset: None,
+        analytic_surface: Some("PLANE".into()),
+        line: 0,
+    });
+    ia.surface_interactions.insert(
+        "INT".into(),
+        SurfaceInteraction {
+            name: "INT".into(),
+            normal: normal_behavior,
+            friction: mu.map(|mu| Friction {
+                mu,
+                stick_slope: None,
+            }),
+            line: 0,
+        },
+    );
+    ia.contact_pairs.push(ContactPair {
+        interaction: "INT".into(),
+        slave: slave.into(),
+        master: "PLANE".into(),
+        formulation: ContactFormulation::SurfaceToSurface,
+        adjust: None,
+        two_pass: false,
+        line: 0,
+    });
+    r
+}
+
+pub fn add_surface(m: &mut Model, name: &str, faces: Vec<FaceRef>) {
+    m.surfaces.insert(name.into(), Surface::Element(faces));
+}
+
+/// Builds the model's contact pairs and solves; returns the frames, the solve info and the
+/// pairs' result handles.
+pub fn solve(m: &Model) -> (Recorder, SolveInfo, Vec<ResultsHandle>) {
+    let pairs: Vec<BuiltPair> = build_pairs(m).expect("contact pairs build");
+    let handles = pairs.iter().map(|p| p.results.clone()).collect();
+    let contribs: Vec<Box<dyn Contribution>> = pairs
+        .into_iter()
+        .map(|p| Box::new(p.pair) as Box<dyn Contribution>)
+        .collect();
+    let mut rec = Verbose(Recorder::default());
+    let info = solve_with(m, contribs, &SolverParams::default(), &mut rec).expect("solve");
+    (rec.0, info, handles)
+}
+
+/// A named history value of a frame.
+pub fn hist(f: &seatlab_fem::FrameRecord, key: &str) -> f64 {
+    f.history
+        .iter()
+        .find(|(k, _)| k == key)
+        .unwrap_or_else(|| panic!("no history column {key}"))
+        .1
+}
+
+/// A recorder that also prints every iteration and cut-back (shown with --nocapture).
+struct Verbose(Recorder);
+
+impl seatlab_fem::Observer for Verbose {
+    fn iteration(&mut self, step: usize, inc: usize, r: &seatlab_fem::params::IterationRecord) {
+        println!(
+            "step {step} inc {inc}: residual {:.3e} correction {:.3e} ls {}",
+            r.residual, r.correction, r.line_search
+        );
+    }
+    fn cutback(&mut self, r: &seatlab_fem::params::IncrementRecord) {
+        println!("cutback: {}", r.cutback_reason);
+        self.0.cutback(r);
+    }
+    fn increment(&mut self, f: &seatlab_fem::Frame) -> Result<(), String> {
+        println!(
+            "converged step {} inc {} t {}",
+            f.step, f.increment, f.step_time
+        );
+        self.0.increment(f)
+    }
+}
