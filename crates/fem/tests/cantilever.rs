@@ -20,8 +20,14 @@ const E: f64 = 1.0e4;
 
 fn tip_deflection(n: [usize; 3]) -> (f64, f64) {
     let mut m = block(n, [L, 1.0, 1.0], ElementKind::Tet10);
-    with_material(&mut m, MaterialLaw::StVenantKirchhoff { e: E, nu: 0.0 }, None);
-    let clamp: Vec<usize> = (0..m.nodes.len()).filter(|&i| m.nodes[i][0] < 1e-9).collect();
+    with_material(
+        &mut m,
+        MaterialLaw::StVenantKirchhoff { e: E, nu: 0.0 },
+        None,
+    );
+    let clamp: Vec<usize> = (0..m.nodes.len())
+        .filter(|&i| m.nodes[i][0] < 1e-9)
+        .collect();
     let p = E / 12.0 / (L * L); // α = P L² / (E I) = 1 with I = 1/12
     // Consistent nodal weights of a uniform traction on the tip faces (6-node triangles:
     // corners 0, mid-sides A/3).
@@ -31,7 +37,10 @@ fn tip_deflection(n: [usize; 3]) -> (f64, f64) {
             let f = face_nodes(e.kind, face).unwrap();
             if f.iter().all(|&a| (m.nodes[e.nodes[a]][0] - L).abs() < 1e-9) {
                 let x = |a: usize| m.nodes[e.nodes[f[a]]];
-                let (d1, d2) = ([0, 1, 2].map(|d| x(1)[d] - x(0)[d]), [0, 1, 2].map(|d| x(2)[d] - x(0)[d]));
+                let (d1, d2) = (
+                    [0, 1, 2].map(|d| x(1)[d] - x(0)[d]),
+                    [0, 1, 2].map(|d| x(2)[d] - x(0)[d]),
+                );
                 let area = 0.5 * (d1[1] * d2[2] - d1[2] * d2[1]).abs();
                 for &a in &f[3..6] {
                     w[e.nodes[a]] += area / 3.0;
@@ -41,7 +50,13 @@ fn tip_deflection(n: [usize; 3]) -> (f64, f64) {
     }
     let mut s = step(true, 0.2, vec![bc(clamp, 1, 3, 0.0)]);
     for (node, &wi) in w.iter().enumerate().filter(|(_, w)| **w > 0.0) {
-        s.cloads.push(CLoad { nodes: vec![node], dof: 3, value: p * wi, amplitude: None, op: Op::Mod });
+        s.cloads.push(CLoad {
+            nodes: vec![node],
+            dof: 3,
+            value: p * wi,
+            amplitude: None,
+            op: Op::Mod,
+        });
     }
     m.steps.push(s);
     let mut rec = Recorder::default();
@@ -49,7 +64,11 @@ fn tip_deflection(n: [usize; 3]) -> (f64, f64) {
     let fr = rec.frames.last().unwrap();
     let tip = (0..m.nodes.len())
         .min_by(|&a, &b| {
-            let d = |i: usize| (m.nodes[i][0] - L).powi(2) + (m.nodes[i][1] - 0.5).powi(2) + (m.nodes[i][2] - 0.5).powi(2);
+            let d = |i: usize| {
+                (m.nodes[i][0] - L).powi(2)
+                    + (m.nodes[i][1] - 0.5).powi(2)
+                    + (m.nodes[i][2] - 0.5).powi(2)
+            };
             d(a).total_cmp(&d(b))
         })
         .unwrap();
@@ -66,7 +85,16 @@ fn cantilever_converges_to_the_elastica() {
         errs.push((n, u, w, e));
     }
     let change = |i: usize| (errs[i + 1].2 - errs[i].2).abs();
-    assert!(change(1) < 0.5 * change(0), "no convergence under refinement: {errs:?}");
-    assert!(errs.last().unwrap().3 < 0.005, "finest mesh error: {errs:?}");
-    assert!(errs[0].3 > errs.last().unwrap().3, "coarse mesh should be worse: {errs:?}");
+    assert!(
+        change(1) < 0.5 * change(0),
+        "no convergence under refinement: {errs:?}"
+    );
+    assert!(
+        errs.last().unwrap().3 < 0.005,
+        "finest mesh error: {errs:?}"
+    );
+    assert!(
+        errs[0].3 > errs.last().unwrap().3,
+        "coarse mesh should be worse: {errs:?}"
+    );
 }

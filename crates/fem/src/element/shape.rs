@@ -103,6 +103,46 @@ pub fn shape(kind: ElementKind, xi: [f64; 3], n: &mut [f64], dn: &mut [[f64; 3]]
     }
 }
 
+/// The 8 linear sub-tetrahedra of a straight-edged 10-node tetrahedron (Tet10M): the 4
+/// corner tets and the central octahedron cut along its shortest diagonal (mid-side pairs
+/// 5–10, 6–8 or 7–9 in Abaqus numbering), each ordered to have a positive volume at `x0`.
+pub fn tet10m_sub_tets(x0: &[[f64; 3]]) -> [[usize; 4]; 8] {
+    let d2 = |a: usize, b: usize| (0..3).map(|d| (x0[a][d] - x0[b][d]).powi(2)).sum::<f64>();
+    // (diagonal, ring of the other four mid-side nodes in cyclic order)
+    let options = [
+        ((4, 9), [5, 8, 7, 6]),
+        ((5, 7), [4, 6, 9, 8]),
+        ((6, 8), [4, 5, 9, 7]),
+    ];
+    let ((p, q), ring) = options
+        .into_iter()
+        .min_by(|a, b| d2(a.0.0, a.0.1).total_cmp(&d2(b.0.0, b.0.1)))
+        .expect("three options");
+    let mut t = [
+        [0, 4, 6, 7],
+        [4, 1, 5, 8],
+        [6, 5, 2, 9],
+        [7, 8, 9, 3],
+        [0; 4],
+        [0; 4],
+        [0; 4],
+        [0; 4],
+    ];
+    for i in 0..4 {
+        t[4 + i] = [p, q, ring[i], ring[(i + 1) % 4]];
+    }
+    for s in &mut t {
+        let e = |i: usize| [0, 1, 2].map(|d| x0[s[i]][d] - x0[s[0]][d]);
+        let (a, b, c) = (e(1), e(2), e(3));
+        let vol = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        if vol < 0.0 {
+            s.swap(2, 3);
+        }
+    }
+    t
+}
+
 /// Corner pairs of the Tet10 mid-side nodes 5..10 (0-based corners).
 pub const TET10_EDGES: [(usize, usize); 6] = [(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)];
 

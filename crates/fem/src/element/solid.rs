@@ -272,6 +272,57 @@ fn centre_state(
     Ok(Some((b0, j0)))
 }
 
+/// The Tet4 input of one sub-tetrahedron of a Tet10M (see the `surface` module docs).
+fn sub_input<'a>(
+    inp: &SolidInput<'a>,
+    x: &'a [[f64; 3]; 4],
+    u: &'a [[f64; 3]; 4],
+) -> SolidInput<'a> {
+    SolidInput {
+        kind: ElementKind::Tet4,
+        label: inp.label,
+        x0: x,
+        u,
+        law: inp.law,
+        nlgeom: inp.nlgeom,
+        c0: inp.c0,
+    }
+}
+
+/// Tet10M: the sum of its 8 linear sub-tetrahedra.
+fn internal_composite(
+    inp: &SolidInput,
+    f: &mut [f64],
+    mut k: Option<&mut [f64]>,
+) -> Result<(), ElementError> {
+    let (mut f4, mut k4) = ([0.0; 12], [0.0; 144]);
+    for t in shape::tet10m_sub_tets(inp.x0) {
+        let (x, u) = (t.map(|a| inp.x0[a]), t.map(|a| inp.u[a]));
+        internal(
+            &sub_input(inp, &x, &u),
+            &mut f4,
+            k.is_some().then_some(&mut k4[..]),
+        )?;
+        for (a, &na) in t.iter().enumerate() {
+            for i in 0..3 {
+                f[3 * na + i] += f4[3 * a + i];
+            }
+        }
+        if let Some(k) = k.as_deref_mut() {
+            for (a, &na) in t.iter().enumerate() {
+                for (b, &nb) in t.iter().enumerate() {
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            k[(3 * na + i) * 30 + 3 * nb + j] += k4[(3 * a + i) * 12 + 3 * b + j];
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Internal force `f` (3·nn, node-major) and, if given, the tangent `k` (row-major
 /// 3nn × 3nn), both overwritten.
 pub fn internal(
@@ -284,6 +335,9 @@ pub fn internal(
     f[..nd].fill(0.0);
     if let Some(k) = k.as_deref_mut() {
         k[..nd * nd].fill(0.0);
+    }
+    if inp.kind == ElementKind::Tet10M {
+        return internal_composite(inp, f, k);
     }
     let mut pts: [Point; MAX_GP] = std::array::from_fn(|_| Point {
         g: [Vector3::zeros(); MAX_NODES],
@@ -353,6 +407,21 @@ pub fn internal(
 /// ln **V** = ½ ln(**F̄ F̄**ᵀ) (Abaqus LE; in small strain ε), Voigt 11, 22, 33, 12, 23, 13 as
 /// tensor components, and the smallest det F̄ over the integration points.
 pub fn fields(inp: &SolidInput) -> Result<([f64; 6], [f64; 6], f64), ElementError> {
+    if inp.kind == ElementKind::Tet10M {
+        let (mut s, mut e, mut v, mut jmin) = ([0.0; 6], [0.0; 6], 0.0, f64::INFINITY);
+        for t in shape::tet10m_sub_tets(inp.x0) {
+            let (x, u) = (t.map(|a| inp.x0[a]), t.map(|a| inp.u[a]));
+            let (s4, e4, j4) = fields(&sub_input(inp, &x, &u))?;
+            let (_, vol) = gradients(ElementKind::Tet4, &x, [0.25; 3], inp.label)?;
+            for c in 0..6 {
+                s[c] += s4[c] * vol;
+                e[c] += e4[c] * vol;
+            }
+            v += vol;
+            jmin = jmin.min(j4);
+        }
+        return Ok((s.map(|c| c / v), e.map(|c| c / v), jmin));
+    }
     let mut pts: [Point; MAX_GP] = std::array::from_fn(|_| Point {
         g: [Vector3::zeros(); MAX_NODES],
         wj: 0.0,

@@ -8,13 +8,15 @@
 //! with [**v**]ₓ the cross-product matrix ([**v**]ₓ**w** = **v** × **w**).
 //!
 //! **Tet10M** (the role of Abaqus C3D10M): the consistent split of a uniform pressure on a
-//! 6-node triangle gives the corners zero force (and of gravity on a Tet10 negative corner
-//! forces), which node-to-surface contact cannot use. Tet10M keeps the quadratic stiffness
-//! but lumps its loads on the sub-division into linear pieces: a face into 4 sub-triangles
-//! (corner–mid–mid ×3 and mid–mid–mid), each carrying p·A/3 per node — corners get A/12 and
-//! mid-sides A/4 of a flat face's load; the volume into 4 corner tets and a central
-//! octahedron, each corner tet's volume shared equally by its 4 nodes and the octahedron's
-//! by its 6 — corners get V/32 and mid-sides 7V/48 of a straight-edged tet's weight.
+//! 6-node triangle gives the corners zero force (and gravity on a Tet10 negative corner
+//! forces), which node-to-surface contact cannot use. Tet10M is therefore the *composite*
+//! tetrahedron (the idea of Thoutireddy, Molinari & Repetto 2002, IJNME 53:1337, without their
+//! assumed-strain enrichment): displacement linear on each of 8 sub-tetrahedra (see
+//! [`shape::tet10m_sub_tets`]). Its consistent loads are the linear ones of the pieces — a face
+//! splits into 4 sub-triangles (corner–mid–mid ×3 and mid–mid–mid), each giving p·A/3 to its
+//! nodes: corners A/12, mid-sides A/4 of a flat face's load, never zero or negative; the weight
+//! is V_sub/4 per node of each sub-tet (corners V/32). Stiffness and loads stay consistent,
+//! so it passes the patch test; it is stiffer than Tet10 in bending (linear pieces).
 
 use super::shape::{self, MAX_NODES};
 use seatlab_model::ElementKind;
@@ -111,23 +113,13 @@ pub fn volume_weights(kind: ElementKind, x0: &[[f64; 3]], out: &mut [f64]) {
     let nn = kind.num_nodes();
     out[..nn].fill(0.0);
     if kind == ElementKind::Tet10M {
-        let vol = |t: [usize; 4]| {
+        for t in shape::tet10m_sub_tets(x0) {
             let e = |i: usize| std::array::from_fn::<f64, 3, _>(|d| x0[t[i]][d] - x0[t[0]][d]);
             let c = cross(e(1), e(2));
-            (c[0] * e(3)[0] + c[1] * e(3)[1] + c[2] * e(3)[2]).abs() / 6.0
-        };
-        for t in [[0, 4, 6, 7], [4, 1, 5, 8], [6, 5, 2, 9], [7, 8, 9, 3]] {
-            let v = vol(t) / 4.0;
+            let v = (c[0] * e(3)[0] + c[1] * e(3)[1] + c[2] * e(3)[2]) / 6.0;
             for a in t {
-                out[a] += v;
+                out[a] += v / 4.0;
             }
-        }
-        let oct: f64 = [[4, 9, 5, 8], [4, 9, 8, 7], [4, 9, 7, 6], [4, 9, 6, 5]]
-            .into_iter()
-            .map(vol)
-            .sum();
-        for w in &mut out[4..10] {
-            *w += oct / 6.0;
         }
         return;
     }
@@ -194,7 +186,8 @@ mod tests {
         }
     }
 
-    /// Volume weights sum to V = 1/6; Tet10 has negative corners, Tet10M V/32 and 7V/48.
+    /// Volume weights sum to V = 1/6; Tet10 has negative corners, Tet10M V/32 at corners and
+    /// positive mid-sides.
     #[test]
     fn tet10m_volume_split_is_positive() {
         let v = 1.0 / 6.0;
@@ -204,6 +197,6 @@ mod tests {
         assert!((w[0] + v / 20.0).abs() < 1e-14, "consistent corner = -V/20");
         volume_weights(ElementKind::Tet10M, &TET10, &mut w);
         assert!((w.iter().sum::<f64>() - v).abs() < 1e-14);
-        assert!((w[0] - v / 32.0).abs() < 1e-14 && (w[5] - 7.0 * v / 48.0).abs() < 1e-14);
+        assert!((w[0] - v / 32.0).abs() < 1e-14 && w[4..].iter().all(|&x| x > v / 16.0));
     }
 }
