@@ -35,6 +35,8 @@ pub struct Builder {
     /// The open step has its procedure (`*STATIC`).
     pub procedure: bool,
     pub refs: Vec<NameRef>,
+    /// The last `*SURFACE INTERACTION` (its `*SURFACE BEHAVIOR` / `*FRICTION` follow it).
+    pub interaction: Option<String>,
 }
 
 /// Runs every card through its keyword handler and checks the deferred references.

@@ -50,9 +50,14 @@ pub fn element(b: &mut Builder, card: &Card) -> Result<(), InpError> {
     let ty = card
         .value("TYPE")?
         .ok_or_else(|| card.err("missing required parameter TYPE="))?;
+    match ty.to_ascii_uppercase().as_str() {
+        "R3D3" => return super::rigid_elements(b, card, 3),
+        "R3D4" => return super::rigid_elements(b, card, 4),
+        _ => {}
+    }
     let kind = ElementKind::from_abaqus(ty).ok_or_else(|| {
         card.err(format!(
-            "unsupported element type '{ty}' (supported: C3D8, C3D8H, C3D4, C3D10, C3D10M)"
+            "unsupported element type '{ty}' (supported: C3D8, C3D8H, C3D4, C3D10, C3D10M, R3D3, R3D4)"
         ))
     })?;
     let elset = card.name("ELSET")?;

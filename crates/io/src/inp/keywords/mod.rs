@@ -6,6 +6,7 @@ use super::InpError;
 use super::builder::Builder;
 use super::card::Card;
 
+mod contact;
 mod geometry;
 mod history;
 mod loads;
@@ -43,7 +44,17 @@ const HANDLERS: &[(&str, Handler)] = &[
     ("NODE OUTPUT", output::node_print),
     ("EL PRINT", output::el_print),
     ("ELEMENT OUTPUT", output::el_print),
+    ("SURFACE INTERACTION", contact::surface_interaction),
+    ("SURFACE BEHAVIOR", contact::surface_behavior),
+    ("FRICTION", contact::friction),
+    ("CONTACT PAIR", contact::contact_pair),
+    ("CONTACT CONTROLS", contact::contact_controls),
+    ("RIGID BODY", contact::rigid_body),
+    ("RIGID SURFACE", contact::rigid_surface),
 ];
+
+/// Rigid facet elements (`*ELEMENT, TYPE=R3D3|R3D4`), read apart from the solid elements.
+pub use contact::rigid_elements;
 
 /// The handler of a keyword, if supported.
 pub fn handler(keyword: &str) -> Option<Handler> {
