@@ -175,3 +175,53 @@ impl seatlab_fem::Observer for Verbose {
         self.0.increment(f)
     }
 }
+
+/// Appends `b` to `a` (nodes, elements, node sets prefixed with `prefix`); returns the
+/// node offset.
+pub fn merge(a: &mut Model, b: &Model, prefix: &str) -> usize {
+    let off = a.nodes.len();
+    let eoff = a.elements.len();
+    a.nodes.extend(&b.nodes);
+    a.node_labels.extend(
+        b.node_labels
+            .iter()
+            .map(|l| l + 100_000 * (1 + off as i64 / 100_000)),
+    );
+    for e in &b.elements {
+        let mut e = e.clone();
+        e.label += 100_000;
+        e.nodes.iter_mut().for_each(|n| *n += off);
+        a.elements.push(e);
+    }
+    for (k, v) in &b.node_sets {
+        a.node_sets
+            .insert(format!("{prefix}{k}"), v.iter().map(|n| n + off).collect());
+    }
+    let _ = eoff;
+    off
+}
+
+/// Adds a deformable–deformable pair slave → master with the given interaction.
+pub fn add_pair(m: &mut Model, slave: &str, master: &str, normal: NormalBehavior, mu: Option<f64>) {
+    m.interactions.surface_interactions.insert(
+        "INT".into(),
+        SurfaceInteraction {
+            name: "INT".into(),
+            normal,
+            friction: mu.map(|mu| Friction {
+                mu,
+                stick_slope: None,
+            }),
+            line: 0,
+        },
+    );
+    m.interactions.contact_pairs.push(ContactPair {
+        interaction: "INT".into(),
+        slave: slave.into(),
+        master: master.into(),
+        formulation: ContactFormulation::SurfaceToSurface,
+        adjust: None,
+        two_pass: false,
+        line: 7,
+    });
+}
