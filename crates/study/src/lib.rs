@@ -6,6 +6,7 @@
 //! seat-comfort thesis (DOE: Table 6; RSM: Tables 7–8; MOGA-II: Table 9; MCDM: Fig. 43).
 
 pub mod bench;
+pub mod bench_rsm;
 pub mod config;
 pub mod doe;
 pub mod error;

@@ -131,15 +131,19 @@ pub fn select(f: &[Vec<f64>], cv: &[f64], n: usize) -> (Vec<usize>, Fitness) {
     )
 }
 
-/// Indices of the feasible non-dominated members of a set.
+/// Indices of the feasible non-dominated members of a set, by a direct O(n²) filter
+/// (no per-pair storage, so it serves the archive of a whole run).
 pub fn pareto_set(f: &[Vec<f64>], cv: &[f64]) -> Vec<usize> {
     let feasible: Vec<usize> = (0..f.len()).filter(|&i| cv[i] == 0.0).collect();
-    let ff: Vec<Vec<f64>> = feasible.iter().map(|&i| f[i].clone()).collect();
-    let zero = vec![0.0; ff.len()];
-    match non_dominated_sort(&ff, &zero).first() {
-        Some(front) => front.iter().map(|&k| feasible[k]).collect(),
-        None => Vec::new(),
-    }
+    feasible
+        .iter()
+        .copied()
+        .filter(|&i| {
+            !feasible
+                .iter()
+                .any(|&j| j != i && dominates(&f[j], 0.0, &f[i], 0.0))
+        })
+        .collect()
 }
 
 #[cfg(test)]
