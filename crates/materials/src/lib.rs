@@ -28,6 +28,28 @@
 //! [`evaluation`] the Abaqus-style material evaluation (initial moduli, Drucker stability
 //! limits, stress–strain curves).
 
+//!
+//! # Example
+//! ```
+//! use seatlab_materials::{Hyperelastic, Hyperfoam, Matrix3, homogeneous, to_voigt_strain};
+//! use seatlab_model::OgdenTerm;
+//! // a seat foam, N = 2, ν = 0 (μᵢ in MPa)
+//! let terms = [OgdenTerm { mu: 0.0025, alpha: 10.0 }, OgdenTerm { mu: 0.002, alpha: -2.0 }];
+//! let foam = Hyperfoam::new(&terms, &[0.0])?;
+//! // at a Gauss point of a total-Lagrangian element: W, S and ℂ from one call
+//! let f = Matrix3::new(0.9, 0.1, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.95);
+//! let r = foam.evaluate(&f)?;
+//! let de = Matrix3::new(1e-7, 0.0, 0.0, 0.0, 0.0, 2e-7, 0.0, 2e-7, 0.0);
+//! let ds = r.tangent * to_voigt_strain(&de); // dS in Voigt order 11, 22, 33, 12, 23, 13
+//! assert!(ds[4] != 0.0);
+//! // the ISO 3386-1 compression curve: nominal stress at 40 % compression, ≈ −6.8 kPa
+//! let t = homogeneous::uniaxial_nominal_stress(&foam, -0.4)?;
+//! assert!((t + 0.006755).abs() < 1e-6);
+//! // an inverted element is an error value, not a panic
+//! assert!(foam.evaluate(&Matrix3::from_diagonal_element(-1.0)).is_err());
+//! # Ok::<(), seatlab_materials::MaterialError>(())
+//! ```
+
 mod eigen;
 mod error;
 pub mod evaluation;
