@@ -11,7 +11,7 @@ use crate::element::shape;
 use crate::error::SolveError;
 use crate::loads::{Ramp, StepLoads};
 use crate::newton::{Ctx, Increment, empty_eval};
-use crate::output::{ElementResult, Frame, Observer};
+use crate::output::{Frame, Observer};
 use crate::params::{IncrementRecord, SolveInfo, SolverParams};
 use crate::sparse::PRESCRIBED;
 use crate::system::{LoadsAt, System};
@@ -58,7 +58,8 @@ fn check_step(i: usize, s: &Step) -> Result<(), SolveError> {
     if !(p.total > 0.0 && p.total.is_finite()) {
         return bad("the step period must be > 0");
     }
-    if !(p.initial > 0.0) || !(p.min > 0.0) || p.min > p.max || !(p.max > 0.0) {
+    let pos = |v: f64| v > 0.0 && v.is_finite();
+    if !pos(p.initial) || !pos(p.min) || !pos(p.max) || p.min > p.max {
         return bad("*STATIC increments must satisfy 0 < min ≤ max and initial > 0");
     }
     if s.max_increments == 0 {
@@ -269,23 +270,16 @@ fn run(
                             c.increment_converged(&st);
                             c.history(&st, &mut history);
                         }
-                        let fields = ctx.sys.fields(&u).map_err(|e| SolveError::NoConvergence {
-                            step: si + 1,
-                            step_name: step.name.clone(),
-                            increment: inc_no,
-                            step_time: t1,
-                            dt: dt_try,
-                            cause: e.to_string(),
-                            element: None,
-                        })?;
-                        let elements: Vec<ElementResult> = fields
-                            .into_iter()
-                            .map(|(stress, strain, j_min)| ElementResult {
-                                stress,
-                                strain,
-                                j_min,
-                            })
-                            .collect();
+                        let elements =
+                            ctx.sys.fields(&u).map_err(|e| SolveError::NoConvergence {
+                                step: si + 1,
+                                step_name: step.name.clone(),
+                                increment: inc_no,
+                                step_time: t1,
+                                dt: dt_try,
+                                cause: e.to_string(),
+                                element: None,
+                            })?;
                         let frame = Frame {
                             step: si,
                             step_name: &step.name,

@@ -42,7 +42,7 @@ impl Pattern {
         let node_eq = |nd: usize| -> Range<usize> {
             let mut r = node_dofs(nd).filter_map(|g| (eq[g] != PRESCRIBED).then_some(eq[g]));
             match r.next() {
-                Some(first) => first..r.last().unwrap_or(first) + 1,
+                Some(first) => first..r.next_back().unwrap_or(first) + 1,
                 None => 0..0,
             }
         };
@@ -54,10 +54,10 @@ impl Pattern {
         }
         let mut vertex = vec![usize::MAX; num_nodes];
         let mut node_eqs = Vec::new();
-        for nd in 0..num_nodes {
+        for (nd, v) in vertex.iter_mut().enumerate() {
             let r = node_eq(nd);
             if !r.is_empty() {
-                vertex[nd] = node_eqs.len();
+                *v = node_eqs.len();
                 node_eqs.push(r);
             }
         }

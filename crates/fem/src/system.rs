@@ -11,6 +11,7 @@ use crate::dofs::DofMap;
 use crate::element::solid::{self, MAX_DOF, SolidInput};
 use crate::element::surface;
 use crate::error::{ElementError, SolveError};
+use crate::output::ElementResult;
 use crate::params::PressureStiffness;
 use crate::sparse::{PRESCRIBED, Pattern, SharedMut, colour};
 use nalgebra::{Matrix3, Matrix6};
@@ -415,8 +416,8 @@ impl<'m> System<'m> {
         }
     }
 
-    /// Element results at displacement `u`: (Cauchy stress, log strain, min J̄) per element.
-    pub fn fields(&self, u: &[f64]) -> Result<Vec<([f64; 6], [f64; 6], f64)>, ElementError> {
+    /// Element results (Cauchy stress, log strain, min J̄) at displacement `u`.
+    pub fn fields(&self, u: &[f64]) -> Result<Vec<ElementResult>, ElementError> {
         (0..self.model.elements.len())
             .into_par_iter()
             .map(|e| {

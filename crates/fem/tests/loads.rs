@@ -199,7 +199,7 @@ fn op_new_releases_a_boundary_condition() {
     let mut rec = Recorder::default();
     solve(&m, &SolverParams::default(), &mut rec).unwrap();
     let n = on(&m, 2, 1.0)[0];
-    let f1 = rec.frames.iter().filter(|f| f.step == 0).last().unwrap();
+    let f1 = rec.frames.iter().rfind(|f| f.step == 0).unwrap();
     assert!((f1.u[3 * n + 2] + 0.3).abs() < 1e-12 && f1.rf[3 * n + 2] < 0.0);
     let f2 = rec.frames.last().unwrap();
     assert!(

@@ -327,7 +327,7 @@ fn load_then_unload_over_two_steps() {
     m.steps = vec![s1, s2];
     let mut rec = Recorder::default();
     solve(&m, &SolverParams::default(), &mut rec).unwrap();
-    let end1 = rec.frames.iter().filter(|f| f.step == 0).last().unwrap();
+    let end1 = rec.frames.iter().rfind(|f| f.step == 0).unwrap();
     let end2 = rec.frames.last().unwrap();
     let uz1 = end1.u[3 * top[0] + 2];
     assert!(uz1 > 0.1, "loaded stretch {uz1}");

@@ -27,11 +27,19 @@
 //! standard element. Small-strain (non-NLGEOM) steps use the same operators at **F** = **I**
 //! with ℂ evaluated at the undeformed state (the F-bar element then becomes B-bar).
 
+// Index loops below mirror the index notation of the equations above (a, b nodes; i, k
+// directions; α Voigt components), which iterator chains would obscure.
+#![allow(clippy::needless_range_loop)]
+
 use super::shape::{self, MAX_GP, MAX_NODES};
 use crate::error::ElementError;
+use crate::output::ElementResult;
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use seatlab_materials::{Hyperelastic, MaterialError};
 use seatlab_model::ElementKind;
+
+/// b⁰_a and J₀ at the element centre (F-bar).
+type Centre = ([Vector3<f64>; MAX_NODES], f64);
 
 /// Largest element DOF count.
 pub const MAX_DOF: usize = 3 * MAX_NODES;
@@ -150,7 +158,7 @@ fn point_state(
     inp: &SolidInput,
     p: &Point,
     q: usize,
-    centre: Option<&([Vector3<f64>; MAX_NODES], f64)>,
+    centre: Option<&Centre>,
     tangent: bool,
 ) -> Result<PointState, ElementError> {
     let nn = inp.kind.num_nodes();
@@ -244,9 +252,7 @@ fn bvec(b: &Vector3<f64>, h: &Vector3<f64>) -> [[f64; 6]; 3] {
 
 /// For F-bar: b⁰_a = F₀⁻ᵀ ∂N_a/∂X and J₀ at the element centre (reference gradients and
 /// J₀ = 1 in small strain).
-fn centre_state(
-    inp: &SolidInput,
-) -> Result<Option<([Vector3<f64>; MAX_NODES], f64)>, ElementError> {
+fn centre_state(inp: &SolidInput) -> Result<Option<Centre>, ElementError> {
     if inp.kind != ElementKind::Hex8FBar {
         return Ok(None);
     }
@@ -406,12 +412,13 @@ pub fn internal(
 /// Element results: volume-averaged Cauchy stress σ = τ̄/J̄ and logarithmic strain
 /// ln **V** = ½ ln(**F̄ F̄**ᵀ) (Abaqus LE; in small strain ε), Voigt 11, 22, 33, 12, 23, 13 as
 /// tensor components, and the smallest det F̄ over the integration points.
-pub fn fields(inp: &SolidInput) -> Result<([f64; 6], [f64; 6], f64), ElementError> {
+pub fn fields(inp: &SolidInput) -> Result<ElementResult, ElementError> {
     if inp.kind == ElementKind::Tet10M {
         let (mut s, mut e, mut v, mut jmin) = ([0.0; 6], [0.0; 6], 0.0, f64::INFINITY);
         for t in shape::tet10m_sub_tets(inp.x0) {
             let (x, u) = (t.map(|a| inp.x0[a]), t.map(|a| inp.u[a]));
-            let (s4, e4, j4) = fields(&sub_input(inp, &x, &u))?;
+            let r = fields(&sub_input(inp, &x, &u))?;
+            let (s4, e4, j4) = (r.stress, r.strain, r.j_min);
             let (_, vol) = gradients(ElementKind::Tet4, &x, [0.25; 3], inp.label)?;
             for c in 0..6 {
                 s[c] += s4[c] * vol;
@@ -420,7 +427,11 @@ pub fn fields(inp: &SolidInput) -> Result<([f64; 6], [f64; 6], f64), ElementErro
             v += vol;
             jmin = jmin.min(j4);
         }
-        return Ok((s.map(|c| c / v), e.map(|c| c / v), jmin));
+        return Ok(ElementResult {
+            stress: s.map(|c| c / v),
+            strain: e.map(|c| c / v),
+            j_min: jmin,
+        });
     }
     let mut pts: [Point; MAX_GP] = std::array::from_fn(|_| Point {
         g: [Vector3::zeros(); MAX_NODES],
@@ -446,5 +457,9 @@ pub fn fields(inp: &SolidInput) -> Result<([f64; 6], [f64; 6], f64), ElementErro
         jmin = f64::min(jmin, st.jbar);
     }
     let v = |m: Matrix3<f64>| VOIGT.map(|(i, j)| m[(i, j)] / vol);
-    Ok((v(sig), v(eps), jmin))
+    Ok(ElementResult {
+        stress: v(sig),
+        strain: v(eps),
+        j_min: jmin,
+    })
 }
