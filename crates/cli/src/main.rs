@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 mod seat;
+mod study;
 
 #[derive(Parser)]
 #[command(name = "seatlab", version, about = "A virtual seat-comfort laboratory")]
@@ -16,11 +17,14 @@ struct Cli {
 enum Command {
     /// The parametric car seat: build its FE model and cross-section pictures.
     Seat(seat::SeatArgs),
+    /// Design studies: DOE, response surfaces, MOGA-II/NSGA-II, MCDM ranking, benchmarks.
+    Study(study::StudyArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Seat(a) => seat::run(a),
+        Command::Study(a) => study::run(a),
     }
 }
