@@ -62,7 +62,10 @@ fn vtu_parses_back_to_the_same_mesh_and_fields() {
     );
     assert_eq!(arr("S").attribute("NumberOfComponents"), Some("6"));
     // Order 11,22,33,12,23,13 = ParaView's XX,YY,ZZ,XY,YZ,XZ, written as given.
-    assert_eq!(numbers(arr("S")), s.iter().flatten().copied().collect::<Vec<_>>());
+    assert_eq!(
+        numbers(arr("S")),
+        s.iter().flatten().copied().collect::<Vec<_>>()
+    );
     let pts = doc
         .descendants()
         .find(|n| n.has_tag_name("Points"))

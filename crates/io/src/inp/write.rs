@@ -8,7 +8,8 @@
 use std::fmt::Write;
 
 use seatlab_model::{
-    Boundary, CLoad, DLoad, MaterialLaw, Model, Op, OutputKind, OutputRequest, Step, Surface,
+    Boundary, CLoad, DLoad, Interactions, MaterialLaw, Model, Op, OutputKind, OutputRequest, Step,
+    Surface,
 };
 
 /// A model that has no `.inp` form.
@@ -18,6 +19,10 @@ pub enum WriteError {
     StVenantKirchhoff(String),
     #[error("material '{material}': {what}")]
     Material { material: String, what: String },
+    #[error(
+        "the model has contact, rigid-body, coupling or spring definitions, which the writer does not write yet"
+    )]
+    Interactions,
 }
 
 /// Writes `items` as comma-separated lines of at most `per_line` entries.
@@ -49,6 +54,9 @@ impl std::fmt::Display for R {
 
 /// The whole deck as text.
 pub fn write_inp(m: &Model) -> Result<String, WriteError> {
+    if m.interactions != Interactions::default() {
+        return Err(WriteError::Interactions);
+    }
     let mut o = String::new();
     o.push_str("*HEADING\n");
     for l in m.heading.lines() {

@@ -18,7 +18,7 @@ use seatlab_model::{
     RigidElement, SurfaceInteraction,
 };
 
-fn one_line<'a>(card: &'a Card) -> Result<&'a DataLine, InpError> {
+fn one_line(card: &Card) -> Result<&DataLine, InpError> {
     match card.data.as_slice() {
         [l] => Ok(l),
         [] => Err(card.err("expected one data line, found none")),
