@@ -30,6 +30,8 @@ pub struct OrderReport {
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Characterisation {
     pub file: String,
+    /// Unit of every stress and μᵢ in the report (energies are kJ/m³).
+    pub stress_unit: &'static str,
     /// The cycle whose average curve was fitted (1-based).
     pub cycle_evaluated: usize,
     pub cycles: Vec<CycleSummary>,
@@ -39,8 +41,9 @@ pub struct Characterisation {
     /// The fitted curve (average of loading and unloading of the evaluated cycle).
     #[serde(skip)]
     pub curve: Curve,
+    /// All cycles of the test (for figures).
     #[serde(skip)]
-    pub cycle: Cycle,
+    pub all_cycles: Vec<Cycle>,
 }
 
 impl Characterisation {
@@ -71,13 +74,14 @@ pub fn characterise(
     let (recommended_order, recommendation) = recommend(&fits);
     Ok(Characterisation {
         file: test.file.display().to_string(),
+        stress_unit: "kPa",
         cycle_evaluated: cycle,
         cycles: cycles.iter().map(Cycle::summary).collect(),
+        all_cycles: cycles.clone(),
         fits,
         recommended_order,
         recommendation,
         curve,
-        cycle: chosen,
     })
 }
 

@@ -28,6 +28,9 @@ pub enum FoamError {
     },
     #[error("material law: {0}")]
     Law(String),
+    /// The FE solve, the deck writer or a ccx result failed.
+    #[error("virtual test: {0}")]
+    Solve(String),
     #[error("plot: {0}")]
     Plot(String),
 }

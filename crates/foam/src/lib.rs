@@ -18,8 +18,11 @@ pub mod fit;
 pub mod library;
 pub mod lm;
 pub mod params;
+pub mod plot;
+pub mod report;
 pub mod stability;
 pub mod testfile;
+pub mod virtual_run;
 pub mod virtual_test;
 
 pub use error::FoamError;
