@@ -41,6 +41,8 @@ pub enum SeatError {
         /// ", caused by …" when one variable is to blame, else empty.
         culprit: String,
     },
+    #[error("{file}: {why}")]
+    UserMesh { file: String, why: String },
     #[error("{path}: {source}")]
     Io {
         path: String,

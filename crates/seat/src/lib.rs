@@ -25,6 +25,7 @@ pub mod quality;
 pub mod sections;
 pub mod shape;
 mod spec;
+pub mod user_mesh;
 
 pub use design::Variable;
 pub use error::SeatError;
@@ -36,7 +37,7 @@ pub use spec::{
     SuspensionSpec,
 };
 
-use seatlab_model::Model;
+pub use seatlab_model::Model;
 
 /// Designs whose mesh has a smaller minimum scaled Jacobian are refused.
 pub const MIN_SCALED_JACOBIAN: f64 = 0.3;
@@ -72,7 +73,8 @@ pub struct SeatModel {
     pub backrest_lumbar_row: usize,
 }
 
-/// Builds the seat's FE model: checks the limits, meshes, assigns materials, adds the self-weight
+/// Builds the parametric seat's FE model (a `[user_mesh]` in the spec is not used here: see
+/// [`user_mesh::build_user_mesh`]): checks the limits, meshes, assigns materials, adds the self-weight
 /// step and refuses a mesh whose minimum scaled Jacobian is below [`MIN_SCALED_JACOBIAN`], naming the
 /// design variable that causes it when resetting one variable to its default cures it.
 pub fn build(spec: &SeatSpec, density: Density) -> Result<SeatModel, SeatError> {

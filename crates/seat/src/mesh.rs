@@ -92,9 +92,9 @@ pub const REGIONS: [&str; 8] = [
     "BACKREST_SUSPENSION",
 ];
 
-/// Region index ([`REGIONS`]) of every element of a seat model.
+/// Region index ([`REGIONS`]) of every element of a seat model (−1 outside them).
 pub fn element_regions(model: &Model) -> Vec<f64> {
-    let mut r = vec![f64::NAN; model.elements.len()];
+    let mut r = vec![-1.0; model.elements.len()];
     for (k, name) in REGIONS.iter().enumerate() {
         for &e in model.elem_sets.get(*name).into_iter().flatten() {
             r[e] = k as f64;

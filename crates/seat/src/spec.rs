@@ -23,6 +23,9 @@ pub struct SeatSpec {
     pub suspension: SuspensionSpec,
     /// User material cards by name (`[materials.NAME]`), referred to from [`FoamSpec`].
     pub materials: BTreeMap<String, MaterialCard>,
+    /// A user's own mesh instead of the parametric geometry (see [`crate::user_mesh`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub user_mesh: Option<crate::user_mesh::UserMeshSpec>,
 }
 
 impl Default for SeatSpec {
@@ -34,6 +37,7 @@ impl Default for SeatSpec {
             cover: CoverSpec::default(),
             suspension: SuspensionSpec::default(),
             materials: crate::materials::default_cards(),
+            user_mesh: None,
         }
     }
 }
