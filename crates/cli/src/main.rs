@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod foam;
 mod seat;
 mod study;
 
@@ -15,6 +16,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Foam characterisation: fit compression tests, the graded foam library, virtual ISO 3386-1 test.
+    Foam(foam::FoamArgs),
     /// The parametric car seat: build its FE model and cross-section pictures.
     Seat(seat::SeatArgs),
     /// Design studies: DOE, response surfaces, MOGA-II/NSGA-II, MCDM ranking, benchmarks.
@@ -24,6 +27,7 @@ enum Command {
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Foam(a) => foam::run(a),
         Command::Seat(a) => seat::run(a),
         Command::Study(a) => study::run(a),
     }
