@@ -16,9 +16,12 @@ use std::collections::BTreeSet;
 /// Tunable numerics of contact pairs (defaults as documented on each field).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactOptions {
-    /// Penalty factor s in ε_N = s·E₀/h (default 10).
+    /// Penalty factor s in ε_N = s·E₀/h (default 10). Larger values cut augmentations but
+    /// make Gauss points of flat facets on curved masters fight the facet's sagitta
+    /// (pointwise open/closed patterns inside one facet).
     pub penalty_factor: f64,
-    /// Augmented-Lagrangian gap tolerance as a fraction of the mean slave facet size (1e-4).
+    /// Augmented-Lagrangian gap tolerance as a fraction of the mean slave facet size (1e-3,
+    /// the Abaqus default for augmented Lagrange).
     pub gap_tolerance: f64,
     /// Initial penetration accepted without `ADJUST`, fraction of the facet size (1e-3).
     pub initial_penetration: f64,
@@ -32,7 +35,7 @@ impl Default for ContactOptions {
     fn default() -> Self {
         ContactOptions {
             penalty_factor: 10.0,
-            gap_tolerance: 1e-4,
+            gap_tolerance: 1e-3,
             initial_penetration: 1e-3,
             gauss_order: 3,
             stabilize_scale: 1e-2,

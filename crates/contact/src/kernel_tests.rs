@@ -280,7 +280,6 @@ fn flat_indentation_gives_the_penalty_force() {
             stab: 0.0,
             held_closed: false,
             gap0: 0.0,
-            gap0: 0.0,
         };
         let mut q = [0.0; 18];
         for a in 0..4 {

@@ -321,6 +321,54 @@ impl ContactPair {
         }
     }
 
+    /// Lumped nodal projection of a point quantity over the slave nodes, interpolated back
+    /// to the points: v_q ← Σₐ Nₐ(η_q) v̂ₐ with v̂ₐ = Σ_q Nₐ v_q w_q J_q / Σ_q Nₐ w_q J_q.
+    /// Multipliers and gap checks live on the slave nodes (as in mortar methods, Puso &
+    /// Laursen 2004, *CMAME* 193:601): Gauss-point multipliers outnumber the displacement
+    /// DOFs and drift into a checkerboard under Uzawa updates.
+    fn nodal(
+        &self,
+        out: &[Option<PointOutput<f64>>],
+        val: impl Fn(&PointOutput<f64>) -> f64,
+    ) -> Vec<f64> {
+        let SlaveSide::Facets(facets) = &self.slave else {
+            return out.iter().map(|o| o.as_ref().map_or(0.0, &val)).collect();
+        };
+        let mut nodes: Vec<usize> = facets.iter().flat_map(|f| f.nodes().to_vec()).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
+        let (mut num, mut den) = (vec![0.0; nodes.len()], vec![0.0; nodes.len()]);
+        let shape = |k: usize| {
+            let pt = &self.points[k];
+            let f = &facets[pt.owner];
+            (f, crate::geom::facet::shape::<f64>(f.kind, pt.eta).0)
+        };
+        for (k, o) in out.iter().enumerate() {
+            let Some(o) = o else { continue };
+            let (f, n) = shape(k);
+            for (a, &nd) in f.nodes().iter().enumerate() {
+                let i = nodes.binary_search(&nd).expect("slave node");
+                num[i] += n[a] * o.area * val(o);
+                den[i] += n[a] * o.area;
+            }
+        }
+        let hat: Vec<f64> = num
+            .iter()
+            .zip(&den)
+            .map(|(a, b)| if *b > 0.0 { a / b } else { 0.0 })
+            .collect();
+        (0..self.points.len())
+            .map(|k| {
+                let (f, n) = shape(k);
+                f.nodes()
+                    .iter()
+                    .enumerate()
+                    .map(|(a, nd)| n[a] * hat[nodes.binary_search(nd).expect("slave node")])
+                    .sum()
+            })
+            .collect()
+    }
+
     /// Evaluates every paired point in f64 at the current state.
     pub(crate) fn evaluate_all(&self, st: &State) -> Vec<Option<PointOutput<f64>>> {
         (0..self.points.len())
@@ -465,17 +513,16 @@ impl Contribution for ContactPair {
         let Enforcement::Augmented { gap_tol } = self.enforcement else {
             return Verdict::Accept;
         };
-        let worst = out
-            .iter()
-            .flatten()
-            .filter(|o| o.p > 0.0)
-            .fold(0.0f64, |m, o| m.max(o.gap.abs()));
+        // Weighted nodal gaps of the loaded region must be within the tolerance.
+        let gaps = self.nodal(&out, |o| if o.p > 0.0 { o.gap } else { 0.0 });
+        let worst = gaps.iter().fold(0.0f64, |m, g| m.max(g.abs()));
         if worst <= gap_tol || self.augmentations >= MAX_AUGMENTATIONS {
             return Verdict::Accept;
         }
         self.augmentations += 1;
-        for (s, o) in self.state.iter_mut().zip(&out) {
-            s.lambda = o.as_ref().map_or(0.0, |o| o.p.max(0.0));
+        let lambda = self.nodal(&out, |o| o.p.max(0.0));
+        for (s, l) in self.state.iter_mut().zip(lambda) {
+            s.lambda = l;
         }
         Verdict::Continue(format!(
             "{}: augmentation {} (gap {worst:.3e} > {gap_tol:.3e})",
@@ -485,13 +532,14 @@ impl Contribution for ContactPair {
 
     fn increment_converged(&mut self, st: &State) {
         let out = self.evaluate_all(st);
-        for (s, o) in self.state.iter_mut().zip(&out) {
+        let lambda = self.nodal(&out, |o| o.p.max(0.0));
+        for ((s, o), l) in self.state.iter_mut().zip(&out).zip(lambda) {
             match o {
                 Some(o) => {
                     s.tau = o.tau;
                     s.status = o.status;
                     if let Enforcement::Augmented { .. } = self.enforcement {
-                        s.lambda = o.p.max(0.0);
+                        s.lambda = l;
                     }
                 }
                 None => *s = PointState::default(),

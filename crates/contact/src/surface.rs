@@ -6,7 +6,7 @@
 //! Quadratic triangle faces (Tet10) are split into four linear sub-triangles over their
 //! corner and mid-side nodes, so that every node receives contact force.
 //!
-//! Penalty scale (unit-free convergence): ε_N = s · E₀ / h with E₀ the initial Young's
+//! Penalty scale (unit-free convergence): ε_N = s · E₀ / h (s = 10 by default) with E₀ the initial Young's
 //! modulus of the underlying material and h the element depth normal to the face
 //! (Abaqus 2014, *Analysis User's Guide* §38.1.2: penalty = 10 × representative underlying
 //! element stiffness; Wriggers 2006, §10.3). E₀ follows from the initial shear and bulk

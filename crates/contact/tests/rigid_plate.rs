@@ -1,6 +1,7 @@
 //! A rigid analytical plate (plane carried by a reference node) compresses an elastic block:
 //! frictionless, the block is in uniaxial stress and the plate force is F = E·(δ/H)·A
-//! (small strain, linear elasticity — closed form); the contact pressure is uniform and
+//! (small strain, linear elasticity — closed form) within 0.5 % (the augmented-Lagrangian
+//! gap tolerance, 0.1 % of the facet size); the contact pressure is uniform and
 //! the contact area is the current (laterally expanded) face area.
 
 mod common;
@@ -25,7 +26,7 @@ fn frictionless_plate_gives_uniaxial_stress() {
         NormalBehavior::Hard,
         None,
     );
-    let delta = 0.05 * h;
+    let delta = 0.2 * h;
     let s = &m.node_sets;
     let bcs = vec![
         bc(s["BOTTOM"].clone(), 3, 3, 0.0),
@@ -40,7 +41,7 @@ fn frictionless_plate_gives_uniaxial_stress() {
     let last = rec.frames.last().unwrap();
     let exact = e * delta / h * l * l;
     let cfn = hist(last, "CFN@STOP");
-    assert!((cfn - exact).abs() < 2e-3 * exact, "CFN {cfn} vs {exact}");
+    assert!((cfn - exact).abs() < 5e-3 * exact, "CFN {cfn} vs {exact}");
     let res = handles[0].latest().unwrap();
     // Contact area in the current configuration: the lateral strain −ν ε_z widens the face
     // to (1 + ν δ/H)² (linear kinematics: x = X + u exactly).
@@ -54,6 +55,6 @@ fn frictionless_plate_gives_uniaxial_stress() {
     let sigma = exact / a_cur;
     for (p, a) in res.field.pressures.iter().zip(&res.field.areas) {
         assert!(*a > 0.0);
-        assert!((p - sigma).abs() < 2e-3 * sigma, "pressure {p} vs {sigma}");
+        assert!((p - sigma).abs() < 5e-3 * sigma, "pressure {p} vs {sigma}");
     }
 }

@@ -139,7 +139,7 @@ pub fn solve(m: &Model) -> (Recorder, SolveInfo, Vec<ResultsHandle>) {
         .into_iter()
         .map(|p| Box::new(p.pair) as Box<dyn Contribution>)
         .collect();
-    let mut rec = Verbose(Recorder::default());
+    let mut rec = Verbose(Recorder::default(), std::time::Instant::now());
     let info = solve_with(m, contribs, &SolverParams::default(), &mut rec).expect("solve");
     (rec.0, info, handles)
 }
@@ -154,7 +154,7 @@ pub fn hist(f: &seatlab_fem::FrameRecord, key: &str) -> f64 {
 }
 
 /// A recorder that also prints every iteration and cut-back (shown with --nocapture).
-struct Verbose(Recorder);
+struct Verbose(Recorder, std::time::Instant);
 
 impl seatlab_fem::Observer for Verbose {
     fn iteration(&mut self, step: usize, inc: usize, r: &seatlab_fem::params::IterationRecord) {
