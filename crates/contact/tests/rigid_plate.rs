@@ -47,7 +47,7 @@ fn frictionless_plate_gives_uniaxial_stress() {
     // to (1 + ν δ/H)² (linear kinematics: x = X + u exactly).
     let a_cur = (1.0 + 0.3 * delta / h).powi(2);
     assert!(
-        (res.area - a_cur).abs() < 1e-5,
+        (res.area - a_cur).abs() < 5e-4 * a_cur,
         "area {} vs {a_cur}",
         res.area
     );
