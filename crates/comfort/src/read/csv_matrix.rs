@@ -36,7 +36,7 @@ pub(super) fn read(input: &str, opts: &ReadOptions) -> Result<Recording, ReadErr
         } else {
             shape = Some((rows, cols, block[0].number));
         }
-        let mut kpa = Vec::with_capacity(rows * cols);
+        let mut kpa = Vec::new();
         for l in block.iter() {
             parse_row(l, cols, unit, &mut kpa)?;
         }

@@ -204,13 +204,23 @@ pub fn read_file(path: &std::path::Path, opts: &ReadOptions) -> Result<Recording
     read_bytes(&bytes, opts).map_err(|e| e.in_file(&name))
 }
 
-/// A cell value checked for a pressure: finite and not negative.
+/// Largest cell value accepted, in the file's unit (1e6 psi ≈ 7 GPa): keeps totals finite.
+const MAX_VALUE: f64 = 1e6;
+
+/// A cell value checked for a pressure: finite, not negative, not absurdly large.
 pub(crate) fn check_pressure(v: f64, line: usize, column: usize) -> Result<f64, ReadError> {
     if v < 0.0 {
         return Err(ReadError::at(
             line,
             column,
             format!("negative pressure {v}; expected a value >= 0"),
+        ));
+    }
+    if v > MAX_VALUE {
+        return Err(ReadError::at(
+            line,
+            column,
+            format!("pressure {v} is implausibly large; expected at most {MAX_VALUE:e}"),
         ));
     }
     Ok(v)
@@ -249,4 +259,60 @@ pub(crate) fn parse_row(
         }
     }
     Ok(())
+}
+
+impl Recording {
+    /// The mean map of each sensor over frames `first..=last` (1-based positions in the file;
+    /// `None` = all frames), in sensor order. Error if the window is empty or out of range, or
+    /// if a sensor changes size between frames.
+    pub fn window_mean(
+        &self,
+        window: Option<(usize, usize)>,
+    ) -> Result<Vec<(String, PressureMap)>, ReadError> {
+        let (a, b) = window.unwrap_or((1, self.frames.len()));
+        if a == 0 || a > b || b > self.frames.len() {
+            return Err(ReadError::at(
+                0,
+                0,
+                format!(
+                    "frame window {a}..{b} is outside the file's 1..{}",
+                    self.frames.len()
+                ),
+            ));
+        }
+        let frames = &self.frames[a - 1..b];
+        let n = frames.iter().map(|f| f.sensors.len()).min().unwrap_or(0);
+        (0..n)
+            .map(|s| {
+                let maps: Vec<&PressureMap> = frames.iter().map(|f| &f.sensors[s].map).collect();
+                let mean = PressureMap::mean_of(&maps).ok_or_else(|| {
+                    ReadError::at(
+                        0,
+                        0,
+                        format!("sensor {} changes size between frames", s + 1),
+                    )
+                })?;
+                Ok((frames[0].sensors[s].name.clone(), mean))
+            })
+            .collect()
+    }
+}
+
+/// How far our totals are from the vendor's header totals: the largest absolute difference
+/// over the quantities the header gives, each in the header's own rounding unit (kPa for
+/// pressures, cm², N, cells); `None` when the header has no totals.
+pub fn vendor_difference(t: &crate::map::MapTotals, v: &VendorTotals) -> Option<f64> {
+    let pairs = [
+        (v.mean_loaded_kpa, t.mean_loaded_kpa),
+        (v.peak_kpa, t.peak_kpa),
+        (v.min_loaded_kpa, t.min_loaded_kpa),
+        (v.contact_area_cm2, t.contact_area_cm2),
+        (v.load_n, t.load_n),
+        (v.cop_row, t.cop_row),
+        (v.cop_col, t.cop_col),
+    ];
+    pairs
+        .iter()
+        .filter_map(|(a, b)| a.map(|a| (a - b).abs()))
+        .reduce(f64::max)
 }

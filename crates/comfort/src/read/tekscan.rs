@@ -95,7 +95,7 @@ pub(super) fn read(input: &str, opts: &ReadOptions) -> Result<Recording, ReadErr
             let u = unit.or(opts.unit).ok_or_else(|| {
                 ReadError::at(line.number, 1, "no UNITS header and no unit given")
             })?;
-            let mut kpa = Vec::with_capacity(r * c);
+            let mut kpa = Vec::new();
             for k in 0..r {
                 let data = lines
                     .get(i)

@@ -162,7 +162,7 @@ pub(super) fn read(input: &str, opts: &ReadOptions) -> Result<Recording, ReadErr
                 let u = unit.or(opts.unit).ok_or_else(|| {
                     ReadError::at(line.number, 1, "no 'Units:' line before the sensels")
                 })?;
-                let mut kpa = Vec::with_capacity(rows * cols);
+                let mut kpa = Vec::new();
                 for r in 0..rows {
                     let data =
                         lines
