@@ -11,9 +11,20 @@ const MU: f64 = 0.3;
 
 /// Block [0,1]²×[0,0.5] on the plane z = 0; the top is pressed down by δ, then moved by `s` in x.
 fn sliding_block(s: f64) -> (Model, usize) {
-    let h = 0.5;
-    let mut m = hex_block([2, 2, 2], [1.0, 1.0, h], ElementKind::Hex8);
-    with_material(&mut m, MaterialLaw::LinearElastic { e: 10.0, nu: 0.3 });
+    scaled_sliding_block(s, 1.0, 1.0)
+}
+
+/// The same block in other units: lengths × `l`, stresses × `sigma` (forces × l²·sigma).
+fn scaled_sliding_block(s: f64, l: f64, sigma: f64) -> (Model, usize) {
+    let h = 0.5 * l;
+    let mut m = hex_block([2, 2, 2], [l, l, h], ElementKind::Hex8);
+    with_material(
+        &mut m,
+        MaterialLaw::LinearElastic {
+            e: 10.0 * sigma,
+            nu: 0.3,
+        },
+    );
     let bottom = faces_where(&m, |x| x[2].abs() < 1e-12);
     add_surface(&mut m, "SBOT", bottom);
     let r = add_rigid_plane(
@@ -21,12 +32,12 @@ fn sliding_block(s: f64) -> (Model, usize) {
         "SBOT",
         [0.0, 0.0, 0.0],
         [0.0, 0.0, 1.0],
-        [0.5, 0.5, -0.1],
+        [0.5 * l, 0.5 * l, -0.1 * l],
         NormalBehavior::Hard,
         Some(MU),
     );
     let top = m.node_sets["TOP"].clone();
-    let delta = 0.02;
+    let delta = 0.02 * l;
     let press = vec![
         bc(top.clone(), 1, 2, 0.0),
         bc(top.clone(), 3, 3, -delta),
@@ -36,7 +47,7 @@ fn sliding_block(s: f64) -> (Model, usize) {
     s1.name = "PRESS".into();
     let mut push = press;
     push[0] = bc(top.clone(), 2, 2, 0.0);
-    push.push(bc(top, 1, 1, s));
+    push.push(bc(top, 1, 1, s * l));
     let mut s2 = step(true, 0.25, push);
     s2.name = "PUSH".into();
     m.steps = vec![s1, s2];
@@ -83,4 +94,32 @@ fn below_the_stick_limit_the_block_does_not_slip() {
     // gross-slip case's motion).
     let slip = bottom_slip(&m, &last.u).abs();
     assert!(slip < 0.1 * 0.002, "bottom slip {slip:e}");
+}
+
+/// Unit independence (the penalty is scaled from E/h): the sliding case in mm–N–MPa and in
+/// m–N–Pa gives the same forces (N in both) and the same Newton iteration counts.
+#[test]
+fn mm_mpa_and_m_pa_give_the_same_answer_and_iterations() {
+    let (mm, _) = scaled_sliding_block(0.2, 1.0, 1.0);
+    let (m, _) = scaled_sliding_block(0.2, 1e-3, 1e6);
+    let (a, ia, _) = solve(&mm);
+    let (b, ib, _) = solve(&m);
+    let its = |i: &seatlab_fem::SolveInfo| -> Vec<usize> {
+        i.increments
+            .iter()
+            .filter(|r| r.converged)
+            .map(|r| r.iterations.len())
+            .collect()
+    };
+    assert_eq!(its(&ia), its(&ib));
+    let (fa, fb) = (a.frames.last().unwrap(), b.frames.last().unwrap());
+    for key in ["CFN@SBOT", "CFS@SBOT"] {
+        let (x, y) = (hist(fa, key), hist(fb, key));
+        // Forces: MPa·mm² = N = Pa·m², so the values must agree.
+        assert!((x - y).abs() < 1e-6 * x.abs(), "{key}: {x} vs {y}");
+    }
+    println!(
+        "iterations per increment (both unit systems): {:?}",
+        its(&ia)
+    );
 }
