@@ -72,7 +72,9 @@ pub fn traction<T: Real>(
             status: Status::Stick,
         };
     }
-    if p.re() <= 0.0 {
+    // A gap exactly closed (p = 0) counts as closed: its tangent then carries the penalty,
+    // so that a body placed just touching is supported from the first iteration.
+    if p.re() < 0.0 {
         return Traction {
             p: z,
             tau: [z; 3],

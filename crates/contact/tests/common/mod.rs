@@ -169,8 +169,8 @@ impl seatlab_fem::Observer for Verbose {
     }
     fn increment(&mut self, f: &seatlab_fem::Frame) -> Result<(), String> {
         println!(
-            "converged step {} inc {} t {}",
-            f.step, f.increment, f.step_time
+            "converged step {} inc {} t {} history {:?}",
+            f.step, f.increment, f.step_time, f.history
         );
         self.0.increment(f)
     }
