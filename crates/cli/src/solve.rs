@@ -1,0 +1,222 @@
+//! `seatlab solve deck.inp -o DIR`: reads an Abaqus-style deck, runs the nonlinear static
+//! solver and writes, as increments converge, `DIR/frame_NNNN.vtu` + `DIR/results.pvd`
+//! (ParaView) and `DIR/history.csv` (layout: `seatlab_io::history`). A failure later in the
+//! analysis keeps every frame already written and exits non-zero with the solver's message.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressStyle};
+use seatlab_fem::{
+    Frame, IncrementRecord, IterationRecord, Observer, PressureStiffness, SolverParams,
+};
+use seatlab_io::history::{History, history_columns};
+use seatlab_io::vtu::{self, Cell, Field, Pvd};
+use seatlab_model::{Interactions, Model, OutputKind, Step};
+
+#[derive(clap::Args)]
+pub struct SolveArgs {
+    /// The Abaqus-style input deck (.inp).
+    pub deck: PathBuf,
+    /// Output directory (created if missing).
+    #[arg(short, long, default_value = "results")]
+    pub output: PathBuf,
+    /// Worker threads for assembly (0 = all cores).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Load stiffness of follower pressure in the tangent: `full` (exact, unsymmetric, LU),
+    /// `symmetric` (its symmetric part, Abaqus' static default) or `none`.
+    #[arg(long, value_enum, default_value_t = PressureTangent::Symmetric)]
+    pub pressure_stiffness: PressureTangent,
+}
+
+/// The command-line names of [`PressureStiffness`].
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum PressureTangent {
+    Full,
+    Symmetric,
+    None,
+}
+
+/// VTU frames are written every `n` increments of a step (the smallest `FREQUENCY=` of its
+/// whole-model field requests; every increment without such a request) and at its end.
+fn field_frequency(step: &Step) -> usize {
+    step.outputs
+        .iter()
+        .filter(|o| o.set.is_none() || o.kind == OutputKind::Element)
+        .map(|o| o.frequency.max(1))
+        .min()
+        .unwrap_or(1)
+}
+
+/// Writes results as the solver hands over converged increments and shows progress.
+struct Writer<'a> {
+    model: &'a Model,
+    dir: PathBuf,
+    cells: Vec<Cell>,
+    pvd: Pvd,
+    history: History,
+    frames: usize,
+    bar: ProgressBar,
+}
+
+impl Writer<'_> {
+    fn say(&self, line: String) {
+        if self.bar.is_hidden() {
+            eprintln!("{line}");
+        } else {
+            self.bar.println(line);
+        }
+    }
+
+    fn write_frame(&mut self, f: &Frame) -> Result<(), String> {
+        let n = self.model.nodes.len();
+        let u: Vec<[f64; 3]> = (0..n).map(|i| f.displacement(i)).collect();
+        let rf: Vec<[f64; 3]> = (0..n).map(|i| f.reaction(i)).collect();
+        let step = f.step + 1;
+        self.history
+            .row(step, f.increment, f.total_time, &u, &rf)
+            .map_err(|e| e.to_string())?;
+        let due = f
+            .increment
+            .is_multiple_of(field_frequency(&self.model.steps[f.step]));
+        if !(due || f.last_in_step) {
+            return Ok(());
+        }
+        let el = f.elements;
+        let frame = vtu::Frame {
+            points: self.model.nodes.clone(),
+            cells: self.cells.clone(),
+            point_data: vec![Field::vectors("U", &u), Field::vectors("RF", &rf)],
+            cell_data: vec![
+                Field::tensors("S", &el.iter().map(|e| e.stress).collect::<Vec<_>>()),
+                Field::tensors("LE", &el.iter().map(|e| e.strain).collect::<Vec<_>>()),
+                Field::scalars("J_MIN", &el.iter().map(|e| e.j_min).collect::<Vec<_>>()),
+                Field::scalars(
+                    "STATUS",
+                    &el.iter()
+                        .map(|e| f64::from(u8::from(e.j_min > 0.0)))
+                        .collect::<Vec<_>>(),
+                ),
+            ],
+        };
+        self.frames += 1;
+        let name = format!("frame_{:04}.vtu", self.frames);
+        vtu::write_vtu(&self.dir.join(&name), &frame).map_err(|e| e.to_string())?;
+        self.pvd.add(f.total_time, &name).map_err(|e| e.to_string())
+    }
+}
+
+impl Observer for Writer<'_> {
+    fn step_started(&mut self, index: usize, step: &Step) {
+        self.say(format!(
+            "step {} ('{}'): period {}, NLGEOM {}",
+            index + 1,
+            step.name,
+            step.static_params.total,
+            if step.nlgeom { "on" } else { "off" }
+        ));
+    }
+
+    fn iteration(&mut self, step: usize, increment: usize, r: &IterationRecord) {
+        self.bar.set_message(format!(
+            "step {} inc {increment}: residual {:.3e}, correction {:.3e}",
+            step + 1,
+            r.residual,
+            r.correction
+        ));
+    }
+
+    fn cutback(&mut self, r: &IncrementRecord) {
+        self.say(format!(
+            "  step {} increment {}: cut back at step time {:.6} (dt {:.3e}) after {} iterations: {}",
+            r.step + 1,
+            r.increment,
+            r.step_time,
+            r.dt,
+            r.iterations.len(),
+            r.cutback_reason
+        ));
+    }
+
+    fn increment(&mut self, f: &Frame) -> Result<(), String> {
+        self.say(format!(
+            "  step {} increment {}: step time {:.6} (dt {:.3e}), {} iterations, residual {:.3e} (force scale {:.3e}), correction {:.3e}, {} cutbacks",
+            f.step + 1,
+            f.increment,
+            f.step_time,
+            f.dt,
+            f.iterations,
+            f.residual,
+            f.force_scale,
+            f.correction,
+            f.cutbacks
+        ));
+        self.bar
+            .set_position((f.total_time * 1000.0).round() as u64);
+        self.write_frame(f)
+    }
+}
+
+fn progress(model: &Model) -> ProgressBar {
+    let total: f64 = model.steps.iter().map(|s| s.static_params.total).sum();
+    let bar = ProgressBar::new((total * 1000.0).round() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] time {pos}/{len} ‰ {msg}")
+            .expect("valid template"),
+    );
+    bar
+}
+
+pub fn run(a: SolveArgs) -> anyhow::Result<()> {
+    let model = seatlab_io::read_inp(&a.deck)?;
+    if model.interactions != Interactions::default() {
+        anyhow::bail!(
+            "{}: contact, rigid bodies, couplings and springs are not yet passed to the solver by `seatlab solve`",
+            a.deck.display()
+        );
+    }
+    std::fs::create_dir_all(&a.output)
+        .with_context(|| format!("cannot create output directory {}", a.output.display()))?;
+    let dir: &Path = &a.output;
+    let history = History::create(&dir.join("history.csv"), history_columns(&model))?;
+    let mut w = Writer {
+        model: &model,
+        dir: dir.to_path_buf(),
+        cells: vtu::volume_cells(&model),
+        pvd: Pvd::new(&dir.join("results.pvd")),
+        history,
+        frames: 0,
+        bar: progress(&model),
+    };
+    let params = SolverParams {
+        threads: a.threads,
+        pressure_stiffness: match a.pressure_stiffness {
+            PressureTangent::Full => PressureStiffness::Full,
+            PressureTangent::Symmetric => PressureStiffness::Symmetric,
+            PressureTangent::None => PressureStiffness::None,
+        },
+        ..SolverParams::default()
+    };
+    let result = seatlab_fem::solve(&model, &params, &mut w);
+    w.bar.finish_and_clear();
+    let frames = w.frames;
+    match result {
+        Ok(info) => {
+            eprintln!(
+                "done: {} increments, {} Newton iterations, {} cutbacks, {} frames in {} ({:.2} s)",
+                info.increments.iter().filter(|i| i.converged).count(),
+                info.iterations(),
+                info.cutbacks,
+                frames,
+                dir.display(),
+                info.timings.total.as_secs_f64()
+            );
+            Ok(())
+        }
+        Err(e) => Err(anyhow::anyhow!(
+            "{e}\n({frames} frames written before the failure are kept in {})",
+            dir.display()
+        )),
+    }
+}
