@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod foam;
 mod seat;
 mod solve;
 mod study;
@@ -16,6 +17,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Foam characterisation: fit compression tests, the graded foam library, virtual ISO 3386-1 test.
+    Foam(foam::FoamArgs),
     /// The parametric car seat: build its FE model and cross-section pictures.
     Seat(seat::SeatArgs),
     /// Solve an Abaqus-style deck: VTU frames + .pvd and history.csv in the output directory.
@@ -27,6 +30,7 @@ enum Command {
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Foam(a) => foam::run(a),
         Command::Seat(a) => seat::run(a),
         Command::Solve(a) => solve::run(a),
         Command::Study(a) => study::run(a),
