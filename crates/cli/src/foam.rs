@@ -12,7 +12,7 @@ use seatlab_foam::characterise::characterise;
 use seatlab_foam::fit::{FitOptions, Poisson};
 use seatlab_foam::stability::Range;
 use seatlab_foam::testfile::{Specimen, TestData};
-use seatlab_foam::virtual_test::VirtualTest;
+use seatlab_foam::virtual_test::{Plates, VirtualTest};
 use seatlab_foam::{library, plot, report};
 
 #[derive(Args)]
@@ -116,7 +116,13 @@ struct TestArgs {
     /// Output directory for <name>_iso3386.inp and <name>_iso3386.png/.svg.
     #[arg(long, default_value = ".")]
     out: PathBuf,
-    /// Only write the deck (for ccx or Abaqus), do not solve.
+    /// Friction coefficient of the rigid top plate (thesis: 0.8).
+    #[arg(long, default_value_t = 0.8)]
+    friction: f64,
+    /// Bond the block to the plates instead (plate motion on the top nodes, infinite friction).
+    #[arg(long)]
+    bonded: bool,
+    /// Only write the deck (for ccx or Abaqus; always the bonded variant), do not solve.
     #[arg(long)]
     deck_only: bool,
 }
@@ -144,14 +150,25 @@ fn write(path: &Path, text: &str) -> Result<()> {
 
 fn fit(a: FitArgs) -> Result<()> {
     let data = TestData::read(&a.file, a.specimen)?;
-    let opt = FitOptions { poisson: if a.fit_nu { Poisson::Fitted } else { Poisson::Fixed(a.nu) }, fit_from: a.fit_from };
+    let opt = FitOptions {
+        poisson: if a.fit_nu {
+            Poisson::Fitted
+        } else {
+            Poisson::Fixed(a.nu)
+        },
+        fit_from: a.fit_from,
+    };
     let orders: Vec<usize> = a.order.map_or(vec![1, 2, 3], |n| vec![n]);
     let c = characterise(&data, a.cycle, &orders, &opt, Range::default())?;
     let chosen = match a.order {
         Some(n) => c.fits.iter().find(|f| f.fit.order == n),
         None => c.recommended(),
     };
-    let name = a.name.unwrap_or_else(|| a.file.file_stem().map_or("FOAM".into(), |s| s.to_string_lossy().to_uppercase()));
+    let name = a.name.unwrap_or_else(|| {
+        a.file
+            .file_stem()
+            .map_or("FOAM".into(), |s| s.to_string_lossy().to_uppercase())
+    });
     std::fs::create_dir_all(&a.out)?;
     plot::render(&report::fit_figure(&c)?, &a.out.join(format!("{name}_fit")))?;
     if let Some(r) = chosen {
@@ -159,7 +176,13 @@ fn fit(a: FitArgs) -> Result<()> {
             name: name.clone(),
             params: r.fit.params.clone(),
             density_kg_m3: None,
-            source: format!("fit of {} (cycle {}, N = {}, RMS {:.2} %)", a.file.display(), a.cycle, r.fit.order, r.fit.rms_error_percent),
+            source: format!(
+                "fit of {} (cycle {}, N = {}, RMS {:.2} %)",
+                a.file.display(),
+                a.cycle,
+                r.fit.order,
+                r.fit.rms_error_percent
+            ),
         });
         write(&a.out.join(format!("{name}.inp")), &card.to_inp())?;
         write(&a.out.join(format!("{name}.toml")), &card.to_toml())?;
@@ -169,12 +192,22 @@ fn fit(a: FitArgs) -> Result<()> {
     } else {
         print!("{}", report::characterisation_text(&c));
         match chosen {
-            Some(r) => println!("wrote {name}.inp, {name}.toml (N = {}) and {name}_fit.png/.svg in {}", r.fit.order, a.out.display()),
-            None => println!("no card written (no stable fit); figure {name}_fit.png/.svg in {}", a.out.display()),
+            Some(r) => println!(
+                "wrote {name}.inp, {name}.toml (N = {}) and {name}_fit.png/.svg in {}",
+                r.fit.order,
+                a.out.display()
+            ),
+            None => println!(
+                "no card written (no stable fit); figure {name}_fit.png/.svg in {}",
+                a.out.display()
+            ),
         }
     }
     if chosen.is_some_and(|r| !r.stability.stable) {
-        eprintln!("warning: the card of order {} is NOT Drucker-stable over the checked range", a.order.unwrap_or(0));
+        eprintln!(
+            "warning: the card of order {} is NOT Drucker-stable over the checked range",
+            a.order.unwrap_or(0)
+        );
     }
     Ok(())
 }
@@ -182,7 +215,13 @@ fn fit(a: FitArgs) -> Result<()> {
 fn show(id: &str, age: &AgeArgs, out: &Path) -> Result<()> {
     let f = library::find(id)?;
     let card = age.age()?.apply(&f.card);
-    println!("{} — {} (CV40 {:.2} kPa new, density {:.1} kg/m3)", f.id, f.application.label(), f.cv40_kpa, f.density_kg_m3);
+    println!(
+        "{} — {} (CV40 {:.2} kPa new, density {:.1} kg/m3)",
+        f.id,
+        f.application.label(),
+        f.cv40_kpa,
+        f.density_kg_m3
+    );
     println!("source: {}", card.source);
     println!("HYPERFOAM (kPa): {}\n", report::params_text(&card.params));
     println!("strain [%]  stress [kPa]");
@@ -190,7 +229,12 @@ fn show(id: &str, age: &AgeArgs, out: &Path) -> Result<()> {
         println!("{e:>10.0}  {s:>12.3}");
     }
     std::fs::create_dir_all(out)?;
-    let series = vec![plot::Series { label: card.name.clone(), points: report::card_curve(&card.params, 0.7)?, style: plot::Style::Line, color: 1 }];
+    let series = vec![plot::Series {
+        label: card.name.clone(),
+        points: report::card_curve(&card.params, 0.7)?,
+        style: plot::Style::Line,
+        color: 1,
+    }];
     let panel = plot::Panel {
         title: format!("{} {} (derived, not measured)", f.id, f.application.label()),
         x_label: "nominal compression strain [%]".into(),
@@ -200,7 +244,11 @@ fn show(id: &str, age: &AgeArgs, out: &Path) -> Result<()> {
     plot::render(&[panel], &out.join(format!("{}_curve", card.name)))?;
     write(&out.join(format!("{}.inp", card.name)), &card.to_inp())?;
     write(&out.join(format!("{}.toml", card.name)), &card.to_toml())?;
-    println!("\n{}wrote {0}.inp, {0}.toml, {0}_curve.png/.svg in {}", card.name, out.display());
+    println!(
+        "\n{}wrote {0}.inp, {0}.toml, {0}_curve.png/.svg in {}",
+        card.name,
+        out.display()
+    );
     Ok(())
 }
 
@@ -212,16 +260,43 @@ fn test(a: TestArgs) -> Result<()> {
         library::find(&a.material)?.card
     };
     let card = a.age.age()?.apply(&card);
-    let mesh: Vec<usize> = a.mesh.split('x').map(str::parse).collect::<Result<_, _>>().with_context(|| format!("--mesh '{}': expected e.g. 4x4x4", a.mesh))?;
-    let [nx, ny, nz] = mesh[..] else { bail!("--mesh '{}': expected three counts, e.g. 4x4x4", a.mesh) };
+    let mesh: Vec<usize> = a
+        .mesh
+        .split('x')
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .with_context(|| format!("--mesh '{}': expected e.g. 4x4x4", a.mesh))?;
+    let [nx, ny, nz] = mesh[..] else {
+        bail!("--mesh '{}': expected three counts, e.g. 4x4x4", a.mesh)
+    };
     if nx * ny * nz == 0 {
         bail!("--mesh '{}': counts must be positive", a.mesh);
     }
-    let vt = VirtualTest { mesh: [nx, ny, nz], ..VirtualTest::default() };
+    if !(a.friction >= 0.0 && a.friction.is_finite()) {
+        bail!("--friction {}: expected a coefficient >= 0", a.friction);
+    }
+    let plates = if a.bonded {
+        Plates::Bonded
+    } else {
+        Plates::Frictional { mu: a.friction }
+    };
+    let vt = VirtualTest {
+        mesh: [nx, ny, nz],
+        plates,
+        ..VirtualTest::default()
+    };
     std::fs::create_dir_all(&a.out)?;
     let stem = a.out.join(format!("{}_iso3386", card.name));
     write(&stem.with_extension("inp"), &vt.deck(&card)?)?;
-    println!("deck: {} ({})", stem.with_extension("inp").display(), vt.plates.describe());
+    let bonded = VirtualTest {
+        plates: Plates::Bonded,
+        ..vt
+    };
+    println!(
+        "deck: {} ({}; the .inp writer does not write contact)",
+        stem.with_extension("inp").display(),
+        bonded.plates.describe()
+    );
     if a.deck_only {
         return Ok(());
     }
@@ -231,7 +306,13 @@ fn test(a: TestArgs) -> Result<()> {
             let t = TestData::read(p, a.specimen)?;
             let cycles = seatlab_foam::cycles::split_cycles(&t)?;
             let c = seatlab_foam::cycles::select_cycle(&t, &cycles, a.cycle)?;
-            let mut pts: Vec<(f64, f64)> = c.loading.strain.iter().copied().zip(c.loading.stress.iter().copied()).collect();
+            let mut pts: Vec<(f64, f64)> = c
+                .loading
+                .strain
+                .iter()
+                .copied()
+                .zip(c.loading.stress.iter().copied())
+                .collect();
             if let Some(u) = &c.unloading {
                 pts.extend(u.strain.iter().copied().zip(u.stress.iter().copied()));
             }
@@ -240,20 +321,48 @@ fn test(a: TestArgs) -> Result<()> {
         None => None,
     };
     println!("NOTE: {}", vt.plates.describe());
-    println!("{} increments, {} Newton iterations", fe.strain.len() - 1, info.iterations());
+    println!(
+        "{} increments, {} Newton iterations",
+        fe.strain.len() - 1,
+        info.iterations()
+    );
     println!("\nstep      strain [%]  FE [kPa]  card [kPa]  diff [%]");
     let mut worst: f64 = 0.0;
     for i in 0..fe.strain.len() {
         let (e, s) = (fe.strain[i], fe.stress_kpa[i]);
         let h = card.params.compression_stress(&[e.max(0.0)])?[0];
-        let d = if e >= 0.05 { 100.0 * (s - h) / h } else { f64::NAN };
+        let d = if e >= 0.05 {
+            100.0 * (s - h) / h
+        } else {
+            f64::NAN
+        };
         if d.is_finite() {
             worst = worst.max(d.abs());
         }
-        println!("{:<8}  {:>10.1}  {:>8.3}  {:>10.3}  {:>8.2}", if fe.step[i] == 0 { "compress" } else { "return" }, 100.0 * e, s, h, d);
+        println!(
+            "{:<8}  {:>10.1}  {:>8.3}  {:>10.3}  {:>8.2}",
+            if fe.step[i] == 0 {
+                "compress"
+            } else {
+                "return"
+            },
+            100.0 * e,
+            s,
+            h,
+            d
+        );
     }
     println!("\nlargest FE vs homogeneous card difference (strain >= 5 %): {worst:.3} %");
-    plot::render(&report::test_figure(&card.name, &fe, &card.params, "bonded plates", data.as_deref())?, &stem)?;
+    plot::render(
+        &report::test_figure(
+            &card.name,
+            &fe,
+            &card.params,
+            &vt.plates.short(),
+            data.as_deref(),
+        )?,
+        &stem,
+    )?;
     println!("figure: {}.png/.svg", stem.display());
     Ok(())
 }

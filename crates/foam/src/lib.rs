@@ -22,6 +22,7 @@ pub mod plot;
 pub mod report;
 pub mod stability;
 pub mod testfile;
+pub mod virtual_plate;
 pub mod virtual_run;
 pub mod virtual_test;
 

@@ -11,7 +11,8 @@ use seatlab_model::Model;
 
 use crate::FoamError;
 use crate::card::FoamCard;
-use crate::virtual_test::{TOP, VirtualTest};
+use crate::virtual_plate::{PLATE_REF, SLAVE};
+use crate::virtual_test::{Plates, TOP, VirtualTest};
 
 /// The curve of a virtual (or ccx) test: strain (fraction), stress (kPa), compression positive.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
@@ -33,7 +34,10 @@ impl TestCurve {
 }
 
 struct Collect<'a> {
+    /// Nodes whose mean u₃ is the plate travel: the top nodes (bonded; their RF₃ sum is the
+    /// plate force) or the plate's reference node (contact: the force is `CFN@TOPFACE`).
     top: &'a [usize],
+    contact: bool,
     area: f64,
     height: f64,
     curve: TestCurve,
@@ -41,11 +45,18 @@ struct Collect<'a> {
 
 impl Observer for Collect<'_> {
     fn increment(&mut self, f: &Frame) -> Result<(), String> {
-        let rf3: f64 = self.top.iter().map(|&n| f.reaction(n)[2]).sum();
         let u3: f64 =
             self.top.iter().map(|&n| f.displacement(n)[2]).sum::<f64>() / self.top.len() as f64;
+        let force = if self.contact {
+            let key = format!("CFN@{SLAVE}");
+            let h = f.history.iter().find(|(k, _)| *k == key);
+            h.map(|h| h.1)
+                .ok_or_else(|| format!("no {key} in the contact history"))?
+        } else {
+            -self.top.iter().map(|&n| f.reaction(n)[2]).sum::<f64>()
+        };
         self.curve.strain.push(-u3 / self.height);
-        self.curve.stress_kpa.push(-rf3 / self.area * 1e3);
+        self.curve.stress_kpa.push(force / self.area * 1e3);
         self.curve.step.push(f.step);
         Ok(())
     }
@@ -68,13 +79,22 @@ impl VirtualTest {
     ) -> Result<(TestCurve, SolveInfo), FoamError> {
         card.params.law()?;
         let m = self.model_for(card);
+        let contact = matches!(self.plates, Plates::Frictional { .. });
+        let set = if contact { PLATE_REF } else { TOP };
         let mut obs = Collect {
-            top: &m.node_sets[TOP],
+            top: &m.node_sets[set],
+            contact,
             area: self.specimen.area(),
             height: self.specimen.height,
             curve: TestCurve::default(),
         };
-        let info = seatlab_fem::solve(&m, params, &mut obs)
+        let pairs =
+            seatlab_contact::build_pairs(&m).map_err(|e| FoamError::Solve(e.to_string()))?;
+        let contribs: Vec<Box<dyn seatlab_fem::Contribution>> = pairs
+            .into_iter()
+            .map(|p| Box::new(p.pair) as Box<dyn seatlab_fem::Contribution>)
+            .collect();
+        let info = seatlab_fem::solve_with(&m, contribs, params, &mut obs)
             .map_err(|e| FoamError::Solve(e.to_string()))?;
         let mut curve = obs.curve;
         // the undeformed state starts each branch of the plot
@@ -84,15 +104,20 @@ impl VirtualTest {
         Ok((curve, info))
     }
 
-    /// The deck as `.inp` text (seatlab-io writer), for ccx or Abaqus.
+    /// The deck as `.inp` text (seatlab-io writer), for ccx or Abaqus. The writer does not write
+    /// contact, so the deck is always the bonded-plate variant (its header says so).
     pub fn deck(&self, card: &FoamCard) -> Result<String, FoamError> {
-        let mut text = seatlab_io::write_inp(&self.model_for(card))
+        let bonded = VirtualTest {
+            plates: Plates::Bonded,
+            ..*self
+        };
+        let mut text = seatlab_io::write_inp(&bonded.model_for(card))
             .map_err(|e| FoamError::Solve(e.to_string()))?;
         text.insert_str(
             0,
             &format!(
                 "** {}\n** material: {}\n",
-                self.plates.describe(),
+                bonded.plates.describe(),
                 card.source.replace('\n', " ")
             ),
         );

@@ -24,15 +24,32 @@ use crate::testfile::Specimen;
 pub enum Plates {
     /// Plate motion applied to the top nodes, top and bottom fixed laterally (infinite friction).
     Bonded,
+    /// A rigid R3D4 top plate driven by its reference node, Coulomb friction `mu` against the
+    /// block's top face (hard contact, seatlab-contact); the base stays bonded.
+    Frictional { mu: f64 },
 }
 
 impl Plates {
     /// A sentence for reports and plot legends.
-    pub fn describe(self) -> &'static str {
+    pub fn describe(self) -> String {
         match self {
             Plates::Bonded => {
                 "plates bonded to the block (infinite friction; the ISO test has friction 0.8)"
+                    .into()
             }
+            Plates::Frictional { mu } => {
+                format!(
+                    "rigid top plate with contact and Coulomb friction {mu} (seatlab-contact), base bonded"
+                )
+            }
+        }
+    }
+
+    /// A few words for plot titles.
+    pub fn short(self) -> String {
+        match self {
+            Plates::Bonded => "bonded plates".into(),
+            Plates::Frictional { mu } => format!("rigid plate, friction {mu}"),
         }
     }
 }
@@ -195,6 +212,9 @@ impl VirtualTest {
             ..down.clone()
         };
         m.steps = vec![down, up];
+        if let Plates::Frictional { mu } = self.plates {
+            crate::virtual_plate::add_rigid_plate(&mut m, mu, self.compression * height);
+        }
         m
     }
 }

@@ -93,3 +93,25 @@ fn interp(pts: &[(f64, f64)], x: f64) -> f64 {
     let (a, b) = (p[i - 1], p[i]);
     a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0)
 }
+
+/// The thesis' plate: rigid, friction 0.8 (seatlab-contact). For ν = 0 the block stays
+/// homogeneous whatever the friction, so the plate force is the card's uniaxial curve.
+#[test]
+fn frictional_rigid_plate_reproduces_the_card() {
+    use seatlab_foam::virtual_test::Plates;
+    let card = find("ID07").unwrap().card;
+    let vt = VirtualTest {
+        mesh: [2, 2, 2],
+        plates: Plates::Frictional { mu: 0.8 },
+        ..VirtualTest::default()
+    };
+    let (curve, _) = vt.run(&card, &SolverParams::default()).unwrap();
+    let want = |e: f64| card.params.compression_stress(&[e]).unwrap()[0];
+    let err = max_rel(&curve, want);
+    assert!(err < 0.02, "frictional plate vs card: {:.3} %", 100.0 * err);
+    assert!(
+        curve.branch(0).last().unwrap().0 > 0.69,
+        "the plate reaches 70 %: {:?}",
+        curve.branch(0).last()
+    );
+}
