@@ -34,11 +34,11 @@ pub struct RsmBenchReport {
     pub scores: Vec<RsmScore>,
 }
 
+/// Points and values of a data set.
+pub type Dataset = (Vec<Vec<f64>>, Vec<f64>);
+
 /// Training (64 fractional factorial + 100 LHS) and test (1000 random) sets.
-pub fn datasets(
-    f: &TestFunction,
-    seed: u64,
-) -> Result<((Vec<Vec<f64>>, Vec<f64>), (Vec<Vec<f64>>, Vec<f64>))> {
+pub fn datasets(f: &TestFunction, seed: u64) -> Result<(Dataset, Dataset)> {
     let k = f.variables.len();
     let mut x = realize(&f.variables, &fractional_factorial(k, 64)?.unit());
     x.extend(realize(&f.variables, &latin_hypercube(100, k, seed, None)));

@@ -416,7 +416,7 @@ impl StudyFile {
                         c.output
                     )));
                 }
-                if !(0.1..=10.0).contains(&c.alpha) || !(c.weight >= 0.0) {
+                if !(0.1..=10.0).contains(&c.alpha) || c.weight.is_nan() || c.weight < 0.0 {
                     return Err(self.invalid(format!(
                         "[[rank.criterion]] '{}': weight ≥ 0 and alpha in [0.1, 10] expected",
                         c.output

@@ -37,6 +37,9 @@ pub const NAMES: &[&str] = &[
     "wing_weight",
 ];
 
+/// The formula of a test function: outputs from variable values.
+type Formula = fn(&[f64]) -> Vec<f64>;
+
 fn unit_box(n: usize) -> Vec<Variable> {
     (1..=n)
         .map(|i| Variable::continuous(&format!("x{i}"), 0.0, 1.0))
@@ -155,61 +158,60 @@ fn wing_weight(x: &[f64]) -> Vec<f64> {
 impl TestFunction {
     /// The function called `name` (one of [`NAMES`]).
     pub fn by_name(name: &str) -> Option<TestFunction> {
-        let (variables, n_obj, n_con, f): (Vec<Variable>, usize, usize, fn(&[f64]) -> Vec<f64>) =
-            match name {
-                "zdt1" => (unit_box(30), 2, 0, zdt1),
-                "zdt2" => (unit_box(30), 2, 0, zdt2),
-                "zdt3" => (unit_box(30), 2, 0, zdt3),
-                "dtlz2" => (unit_box(12), 3, 0, dtlz2),
-                "bnh" => (named(&[("x1", 0.0, 5.0), ("x2", 0.0, 3.0)]), 2, 2, bnh),
-                "tnk" => (named(&[("x1", 0.0, PI), ("x2", 0.0, PI)]), 2, 2, tnk),
-                "osy" => (
-                    named(&[
-                        ("x1", 0.0, 10.0),
-                        ("x2", 0.0, 10.0),
-                        ("x3", 1.0, 5.0),
-                        ("x4", 0.0, 6.0),
-                        ("x5", 1.0, 5.0),
-                        ("x6", 0.0, 10.0),
-                    ]),
-                    2,
-                    6,
-                    osy,
-                ),
-                "borehole" => (
-                    named(&[
-                        ("rw", 0.05, 0.15),
-                        ("r", 100.0, 50000.0),
-                        ("Tu", 63070.0, 115600.0),
-                        ("Hu", 990.0, 1110.0),
-                        ("Tl", 63.1, 116.0),
-                        ("Hl", 700.0, 820.0),
-                        ("L", 1120.0, 1680.0),
-                        ("Kw", 9855.0, 12045.0),
-                    ]),
-                    1,
-                    0,
-                    borehole,
-                ),
-                "wing_weight" => (
-                    named(&[
-                        ("Sw", 150.0, 200.0),
-                        ("Wfw", 220.0, 300.0),
-                        ("A", 6.0, 10.0),
-                        ("Lambda", -10.0, 10.0),
-                        ("q", 16.0, 45.0),
-                        ("lambda", 0.5, 1.0),
-                        ("tc", 0.08, 0.18),
-                        ("Nz", 2.5, 6.0),
-                        ("Wdg", 1700.0, 2500.0),
-                        ("Wp", 0.025, 0.08),
-                    ]),
-                    1,
-                    0,
-                    wing_weight,
-                ),
-                _ => return None,
-            };
+        let (variables, n_obj, n_con, f): (Vec<Variable>, usize, usize, Formula) = match name {
+            "zdt1" => (unit_box(30), 2, 0, zdt1),
+            "zdt2" => (unit_box(30), 2, 0, zdt2),
+            "zdt3" => (unit_box(30), 2, 0, zdt3),
+            "dtlz2" => (unit_box(12), 3, 0, dtlz2),
+            "bnh" => (named(&[("x1", 0.0, 5.0), ("x2", 0.0, 3.0)]), 2, 2, bnh),
+            "tnk" => (named(&[("x1", 0.0, PI), ("x2", 0.0, PI)]), 2, 2, tnk),
+            "osy" => (
+                named(&[
+                    ("x1", 0.0, 10.0),
+                    ("x2", 0.0, 10.0),
+                    ("x3", 1.0, 5.0),
+                    ("x4", 0.0, 6.0),
+                    ("x5", 1.0, 5.0),
+                    ("x6", 0.0, 10.0),
+                ]),
+                2,
+                6,
+                osy,
+            ),
+            "borehole" => (
+                named(&[
+                    ("rw", 0.05, 0.15),
+                    ("r", 100.0, 50000.0),
+                    ("Tu", 63070.0, 115600.0),
+                    ("Hu", 990.0, 1110.0),
+                    ("Tl", 63.1, 116.0),
+                    ("Hl", 700.0, 820.0),
+                    ("L", 1120.0, 1680.0),
+                    ("Kw", 9855.0, 12045.0),
+                ]),
+                1,
+                0,
+                borehole,
+            ),
+            "wing_weight" => (
+                named(&[
+                    ("Sw", 150.0, 200.0),
+                    ("Wfw", 220.0, 300.0),
+                    ("A", 6.0, 10.0),
+                    ("Lambda", -10.0, 10.0),
+                    ("q", 16.0, 45.0),
+                    ("lambda", 0.5, 1.0),
+                    ("tc", 0.08, 0.18),
+                    ("Nz", 2.5, 6.0),
+                    ("Wdg", 1700.0, 2500.0),
+                    ("Wp", 0.025, 0.08),
+                ]),
+                1,
+                0,
+                wing_weight,
+            ),
+            _ => return None,
+        };
         let name = NAMES.iter().find(|n| **n == name).expect("listed");
         Some(TestFunction {
             name,

@@ -85,7 +85,8 @@ impl Variable {
                 if values.len() < 2 {
                     return bad("a discrete set needs at least 2 values".into());
                 }
-                if values.windows(2).any(|w| !(w[0] < w[1])) {
+                if values.iter().any(|v| !v.is_finite()) || values.windows(2).any(|w| w[0] >= w[1])
+                {
                     return bad("discrete values must be finite and strictly ascending".into());
                 }
             }

@@ -81,8 +81,8 @@ pub fn latin_hypercube(n: usize, d: usize, seed: u64, iterations: Option<usize>)
     let mut rng = Rng::new(seed);
     let mut x: Vec<Vec<f64>> = vec![vec![0.0; d]; n];
     for j in 0..d {
-        for (i, p) in rng.permutation(n).into_iter().enumerate() {
-            x[i][j] = (p as f64 + 0.5) / n as f64;
+        for (row, p) in x.iter_mut().zip(rng.permutation(n)) {
+            row[j] = (p as f64 + 0.5) / n as f64;
         }
     }
     if n < 3 || d == 0 {
@@ -115,9 +115,9 @@ pub fn latin_hypercube(n: usize, d: usize, seed: u64, iterations: Option<usize>)
     let objective = |sum_t: f64, sum_p: f64, s: &[Vec<f64>]| {
         let cd = (c0 - 2.0 / nf * sum_t + sum_p / (nf * nf)).max(0.0).sqrt();
         let mut rho: f64 = 0.0;
-        for j in 0..d {
-            for l in j + 1..d {
-                rho = rho.max(s[j][l].abs());
+        for (j, row) in s.iter().enumerate() {
+            for v in &row[j + 1..] {
+                rho = rho.max(v.abs());
             }
         }
         cd + CORRELATION_WEIGHT * rho / var

@@ -9,7 +9,10 @@
 use crate::error::{Result, StudyError};
 
 fn is_prime(n: usize) -> bool {
-    n >= 2 && (2..).take_while(|d| d * d <= n).all(|d| n % d != 0)
+    n >= 2
+        && (2..)
+            .take_while(|d| d * d <= n)
+            .all(|d| !n.is_multiple_of(d))
 }
 
 /// A Hadamard matrix of order `n` (±1), normalised so its first row and column are +1, or
@@ -21,7 +24,7 @@ pub fn hadamard(n: usize) -> Option<Vec<Vec<i8>>> {
     if n == 2 {
         return Some(vec![vec![1, 1], vec![1, -1]]);
     }
-    if n % 4 != 0 {
+    if !n.is_multiple_of(4) {
         return None;
     }
     let q = n - 1;

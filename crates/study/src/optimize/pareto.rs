@@ -66,13 +66,14 @@ pub fn crowding_distance(f: &[Vec<f64>], idx: &[usize]) -> Vec<f64> {
     }
     let m = f[idx[0]].len();
     let mut order: Vec<usize> = (0..n).collect();
+    #[allow(clippy::needless_range_loop)] // k indexes the objective inside each f[i]
     for k in 0..m {
         order.sort_by(|&a, &b| f[idx[a]][k].total_cmp(&f[idx[b]][k]));
         let (lo, hi) = (f[idx[order[0]]][k], f[idx[order[n - 1]]][k]);
         d[order[0]] = f64::INFINITY;
         d[order[n - 1]] = f64::INFINITY;
         let span = hi - lo;
-        if !(span > 0.0) || !span.is_finite() {
+        if span.is_nan() || span <= 0.0 || !span.is_finite() {
             continue;
         }
         for w in 1..n - 1 {
