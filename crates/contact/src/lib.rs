@@ -11,6 +11,10 @@
 //! `pairs.into_iter().map(|p| Box::new(p.pair) as Box<dyn Contribution>)` to
 //! `seatlab_fem::solve_with`, keeping `p.results` to read the pressure field afterwards.
 
+// Component loops `for d in 0..3` over several 3-vectors at once read as the index
+// notation of the equations they implement; iterator zips would hide that.
+#![allow(clippy::needless_range_loop)]
+
 pub mod build;
 pub mod error;
 pub mod geom;

@@ -111,7 +111,7 @@ fn rigid_r3d4_plate_compresses_foam_to_70_percent_and_back() {
             worst = worst.max((cfn / exact - 1.0).abs());
         }
     }
-    let last1 = rec.frames.iter().filter(|f| f.step == 0).last().unwrap();
+    let last1 = rec.frames.iter().rfind(|f| f.step == 0).unwrap();
     let (cfn, exact) = (hist(last1, "CFN@FOAMTOP"), closed_form(0.7 * h));
     println!(
         "ISO plate: at 70 %: CFN {cfn:.4} N vs closed form {exact:.4} N; worst over loading and unloading (force > 5 % of peak) {:.3} %",
