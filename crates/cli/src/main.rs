@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 mod foam;
+mod material;
 mod seat;
 mod solve;
 mod study;
@@ -17,6 +18,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Evaluate the hyperelastic materials of a deck: moduli, Drucker limits, stress-strain curves.
+    Material(material::MaterialArgs),
     /// Foam characterisation: fit compression tests, the graded foam library, virtual ISO 3386-1 test.
     Foam(foam::FoamArgs),
     /// The parametric car seat: build its FE model and cross-section pictures.
@@ -30,6 +33,7 @@ enum Command {
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Material(a) => material::run(a),
         Command::Foam(a) => foam::run(a),
         Command::Seat(a) => seat::run(a),
         Command::Solve(a) => solve::run(a),
