@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod bench;
 mod foam;
 mod material;
 mod seat;
@@ -18,6 +19,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Benchmarks: `seatlab bench fem` times the nonlinear FE solver on a hyperfoam block.
+    Bench(bench::BenchArgs),
     /// Evaluate the hyperelastic materials of a deck: moduli, Drucker limits, stress-strain curves.
     Material(material::MaterialArgs),
     /// Foam characterisation: fit compression tests, the graded foam library, virtual ISO 3386-1 test.
@@ -33,6 +36,7 @@ enum Command {
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Bench(a) => bench::run(a),
         Command::Material(a) => material::run(a),
         Command::Foam(a) => foam::run(a),
         Command::Seat(a) => seat::run(a),
