@@ -23,7 +23,8 @@ pub enum SolveError {
     #[error("invalid model: {0}")]
     Model(String),
     /// An increment could not be completed even at the minimum increment size (or after the
-    /// allowed cut-backs); `cause` is the last failure (e.g. the inverted element).
+    /// allowed cut-backs); `cause` is the last failure (e.g. the inverted element). `step` is
+    /// the 1-based step number as in the deck, `increment` 1-based within the step.
     #[error(
         "step {step} ('{step_name}'), increment {increment}: no convergence at step time {step_time:.6} with dt = {dt:e}: {cause}"
     )]

@@ -16,22 +16,23 @@
 //! # Ok(()) }
 //! ```
 //!
-//! Layers, from the point up: [`element`] kernels → [`system`] (parallel assembly) →
-//! [`linsolve`] (sparse direct) → [`newton`] (one increment) → [`driver`] (steps).
+//! Layers, from the point up: [`element`] kernels → `system` (parallel assembly over element
+//! colours, [`sparse`]) → [`linsolve`] (sparse direct) → `newton` (one increment) → `driver`
+//! (steps, automatic incrementation; `loads` holds the step semantics).
 
 pub mod bench;
 pub mod contribution;
 pub mod dofs;
-pub mod driver;
+mod driver;
 pub mod element;
 pub mod error;
 pub mod linsolve;
-pub mod loads;
-pub mod newton;
+mod loads;
+mod newton;
 pub mod output;
 pub mod params;
 pub mod sparse;
-pub mod system;
+mod system;
 
 pub use contribution::{Contribution, ContributionError, Sink, State, Update, Verdict};
 pub use dofs::DofMap;
