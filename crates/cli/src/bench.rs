@@ -26,7 +26,10 @@ pub enum BenchTarget {
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     match args.target {
         BenchTarget::Fem { dofs, threads } => {
-            let params = SolverParams { threads, ..Default::default() };
+            let params = SolverParams {
+                threads,
+                ..Default::default()
+            };
             for n in dofs {
                 let report = seatlab_fem::bench::run(n, &params)
                     .map_err(|e| anyhow::anyhow!("benchmark at {n} DOFs: {e}"))?;

@@ -12,12 +12,33 @@ fn bench_fem_reports_timings_and_memory() {
         .current_dir(&dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
-    for key in ["per iteration: assembly", "factorisation", "solve", "total", "peak memory"] {
+    for key in [
+        "per iteration: assembly",
+        "factorisation",
+        "solve",
+        "total",
+        "peak memory",
+    ] {
         assert!(text.contains(key), "missing '{key}' in:\n{text}");
     }
-    let lib = seatlab_fem::bench::run(1500, &seatlab_fem::SolverParams { threads: 1, ..Default::default() }).unwrap();
-    assert!(text.contains(&format!("top reaction {:.4} N", lib.top_force)), "{text}\nvs {}", lib.top_force);
+    let lib = seatlab_fem::bench::run(
+        1500,
+        &seatlab_fem::SolverParams {
+            threads: 1,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        text.contains(&format!("top reaction {:.4} N", lib.top_force)),
+        "{text}\nvs {}",
+        lib.top_force
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
