@@ -158,7 +158,7 @@ fn user_mesh_seat_builds() {
     std::fs::write(dir.join("pad.inp"), inp).unwrap();
     std::fs::write(
         dir.join("pad.toml"),
-        "[user_mesh]\nfile = \"pad.inp\"\nrails = \"BASE\"\n[user_mesh.regions]\nPAD = \"CUSHION_INSERT_FOAM\"\n",
+        "[user_mesh]\nfile = \"pad.inp\"\nrails = \"BASE\"\n[user_mesh.regions]\nPAD = \"ID08\"\n",
     )
     .unwrap();
     let out = seatlab(&dir, &["seat", "build", "pad.toml", "-o", "out"]);
@@ -173,7 +173,7 @@ fn user_mesh_seat_builds() {
     let m = seatlab_io::read_inp(&dir.join("out/seat.inp")).unwrap();
     assert_eq!(
         m.element_materials().unwrap()[0].name,
-        "CUSHION_INSERT_FOAM"
+        "ID08"
     );
     std::fs::remove_dir_all(&dir).ok();
 }

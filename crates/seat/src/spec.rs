@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// The whole seat: geometry of cushion and backrest, foams per region, cover, suspension and the
 /// user's material cards.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SeatSpec {
     pub cushion: CushionSpec,
@@ -26,20 +26,6 @@ pub struct SeatSpec {
     /// A user's own mesh instead of the parametric geometry (see [`crate::user_mesh`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub user_mesh: Option<crate::user_mesh::UserMeshSpec>,
-}
-
-impl Default for SeatSpec {
-    fn default() -> Self {
-        SeatSpec {
-            cushion: CushionSpec::default(),
-            backrest: BackrestSpec::default(),
-            foams: FoamSpec::default(),
-            cover: CoverSpec::default(),
-            suspension: SuspensionSpec::default(),
-            materials: crate::materials::default_cards(),
-            user_mesh: None,
-        }
-    }
 }
 
 /// Seat cushion. The cross-section across the seat is: lateral bolster | insert | lateral bolster.
@@ -140,8 +126,10 @@ impl Default for BackrestSpec {
     }
 }
 
-/// The foam of each region, by name: a foam-library ID ("ID01".."ID12") or a `[materials]` entry.
-/// The name becomes the material name in the model.
+/// The foam of each region, by name: a foam-library ID ("ID01".."ID12", `seatlab-foam`) or a
+/// `[materials]` entry. The name becomes the material name in the model. Defaults: the middle grade
+/// of each application in the library (ID01–03 backrest insert, ID04–06 backrest bolster, ID07–09
+/// cushion insert, ID10–12 cushion bolster; CV40 graded 2.5–9 kPa — derived, not measured foams).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FoamSpec {
@@ -154,10 +142,10 @@ pub struct FoamSpec {
 impl Default for FoamSpec {
     fn default() -> Self {
         FoamSpec {
-            cushion_insert: "CUSHION_INSERT_FOAM".into(),
-            cushion_lateral: "CUSHION_LATERAL_FOAM".into(),
-            backrest_insert: "BACKREST_INSERT_FOAM".into(),
-            backrest_lateral: "BACKREST_LATERAL_FOAM".into(),
+            cushion_insert: "ID08".into(),
+            cushion_lateral: "ID11".into(),
+            backrest_insert: "ID02".into(),
+            backrest_lateral: "ID05".into(),
         }
     }
 }

@@ -5,8 +5,8 @@
 //! file = "my_seat.inp"          # relative to the seat TOML
 //! rails = "FIXED"               # node set held at the rails
 //! [user_mesh.regions]           # element set = foam (library ID or a [materials] card)
-//! CUSHION = "CUSHION_INSERT_FOAM"
-//! BACK = "BACKREST_INSERT_FOAM"
+//! CUSHION = "ID08"
+//! BACK = "ID02"
 //! ```
 //!
 //! The mesh keeps its nodes, elements, sets and surfaces; its own materials, sections and steps are

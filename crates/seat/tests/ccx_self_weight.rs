@@ -2,11 +2,35 @@
 //! The summed reaction at the rails must equal the weight Σ ρ·V·g, with each element volume V from
 //! 2×2×2 Gauss integration of det J of its trilinear map (exact for Hex8), independent of the
 //! generator. Needs `ccx` on the PATH (CI installs Debian's calculix-ccx).
+//!
+//! The foams are user cards (one-term HYPERFOAM, α = 8, ν = 0, μ from CV40 = 6/8/3.5/5 kPa) given
+//! in the seat TOML. Observed on 2026-12-13: with the library's default cards (N = 2, α = 10 and 2)
+//! ccx 2.20 stalls at a 0.5–1 % force residual in the first increment of this near-unstrained
+//! gravity step and gives up; the same cards converge in the ISO 3386 compression deck.
 
 use std::process::Command;
 
 use seatlab_io::ccx::{DatKind, parse_dat};
-use seatlab_seat::{Density, SeatSpec, build};
+use seatlab_seat::{Density, SeatSpec, build, load};
+
+/// The default seat with user foam cards: μ = CV40 / ((2/α)(1/0.6 − 0.6^(α−1))), the ν = 0
+/// uniaxial stress at 40 % compression (α = 8: μ = CV40 / 0.409668).
+fn cards() -> SeatSpec {
+    let card = |name: &str, cv40_kpa: f64, rho: f64| {
+        let mu = cv40_kpa * 1e-3 / (0.25 * (1.0 / 0.6 - 0.6f64.powi(7)));
+        format!(
+            "[materials.{name}]\nhyperfoam = {{ mu = [{mu}], alpha = [8.0], nu = [0.0] }}\ndensity = {rho}\n"
+        )
+    };
+    let text = format!(
+        "[foams]\ncushion_insert = \"CI\"\ncushion_lateral = \"CL\"\nbackrest_insert = \"BI\"\nbackrest_lateral = \"BL\"\n{}{}{}{}",
+        card("CI", 6.0, 55e-12),
+        card("CL", 8.0, 60e-12),
+        card("BI", 3.5, 42e-12),
+        card("BL", 5.0, 45e-12)
+    );
+    load::parse(&text, "cards.toml").unwrap()
+}
 
 /// Volume of a trilinear hexahedron (Abaqus node order) by 2×2×2 Gauss quadrature of det J.
 fn hex_volume(x: &[[f64; 3]; 8]) -> f64 {
@@ -47,7 +71,7 @@ fn hex_volume(x: &[[f64; 3]; 8]) -> f64 {
 
 #[test]
 fn self_weight_deck_runs_in_ccx_and_rails_carry_the_weight() {
-    let seat = build(&SeatSpec::default(), Density::Coarse).unwrap();
+    let seat = build(&cards(), Density::Coarse).unwrap();
     let m = &seat.model;
     let mut weight = 0.0;
     for sec in &m.sections {

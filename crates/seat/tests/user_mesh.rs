@@ -20,22 +20,21 @@ fn hand_written_block_maps_regions_to_foams() {
                *ELSET, ELSET=SOFT\n1\n*ELSET, ELSET=HARD\n2\n*NSET, NSET=FLOOR\n1,2,3,4,5,6\n";
     std::fs::write(dir.join("block.inp"), inp).unwrap();
     let toml = "[user_mesh]\nfile = \"block.inp\"\nrails = \"floor\"\n\
-                [user_mesh.regions]\nSOFT = \"CUSHION_INSERT_FOAM\"\nHARD = \"CUSHION_LATERAL_FOAM\"\n";
+                [user_mesh.regions]\nSOFT = \"MYFOAM\"\nHARD = \"ID11\"\n\
+                [materials.MYFOAM]\nhyperfoam = { mu = [0.01, 0.001], alpha = [10, -2], nu = [0, 0] }\n";
     let spec = load::parse(toml, "u.toml").unwrap();
     let seat = build_user_mesh(&spec, &dir).unwrap();
     let m = &seat.model;
     assert_eq!(m.sections.len(), 2);
-    assert_eq!(
-        m.element_materials().unwrap()[1].name,
-        "CUSHION_LATERAL_FOAM"
-    );
+    assert_eq!(m.element_materials().unwrap()[0].name, "MYFOAM");
+    assert_eq!(m.element_materials().unwrap()[1].name, "ID11");
     assert_eq!(m.node_sets["RAILS"], vec![0, 1, 2, 3, 4, 5]);
     assert!((seat.quality.all.min_scaled_jacobian - 1.0).abs() < 1e-12);
     assert!((seat.quality.all.max_aspect_ratio - 2.0).abs() < 1e-12);
     assert_eq!(m.steps[0].boundaries[0].nodes.len(), 6);
 
     // An element outside every region, and a missing set, are named.
-    let partial = toml.replace("HARD = \"CUSHION_LATERAL_FOAM\"\n", "");
+    let partial = toml.replace("HARD = \"ID11\"\n", "");
     let e = build_user_mesh(&load::parse(&partial, "u.toml").unwrap(), &dir)
         .unwrap_err()
         .to_string();
@@ -66,14 +65,14 @@ fn exported_parametric_seat_reads_back_as_user_mesh() {
     .unwrap();
     let mut spec = SeatSpec::default();
     let regions = [
-        ("CUSHION_INSERT", "CUSHION_INSERT_FOAM"),
-        ("CUSHION_LATERAL", "CUSHION_LATERAL_FOAM"),
-        ("CUSHION_COVER", "CUSHION_LATERAL_FOAM"),
-        ("CUSHION_SUSPENSION", "CUSHION_LATERAL_FOAM"),
-        ("BACKREST_INSERT", "BACKREST_INSERT_FOAM"),
-        ("BACKREST_LATERAL", "BACKREST_LATERAL_FOAM"),
-        ("BACKREST_COVER", "BACKREST_LATERAL_FOAM"),
-        ("BACKREST_SUSPENSION", "BACKREST_LATERAL_FOAM"),
+        ("CUSHION_INSERT", "ID08"),
+        ("CUSHION_LATERAL", "ID11"),
+        ("CUSHION_COVER", "ID11"),
+        ("CUSHION_SUSPENSION", "ID11"),
+        ("BACKREST_INSERT", "ID02"),
+        ("BACKREST_LATERAL", "ID05"),
+        ("BACKREST_COVER", "ID05"),
+        ("BACKREST_SUSPENSION", "ID05"),
     ];
     spec.user_mesh = Some(seatlab_seat::user_mesh::UserMeshSpec {
         file: "s.inp".into(),
@@ -88,6 +87,6 @@ fn exported_parametric_seat_reads_back_as_user_mesh() {
     assert_eq!(user.quality.all, seat.quality.all);
     let mats = user.model.element_materials().unwrap();
     let e = seat.model.elem_sets["BACKREST_INSERT"][0];
-    assert_eq!(mats[e].name, "BACKREST_INSERT_FOAM");
+    assert_eq!(mats[e].name, "ID02");
     std::fs::remove_dir_all(&dir).ok();
 }
