@@ -201,12 +201,15 @@ pub fn solve(mut m: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
         }
         m.swap(c, piv);
         b.swap(c, piv);
-        for i in c + 1..n {
-            let f = m[i][c] / m[c][c];
-            for j in c..n {
-                m[i][j] -= f * m[c][j];
-            }
-            b[i] -= f * b[c];
+        let (head, tail) = m.split_at_mut(c + 1);
+        let pivot_row = &head[c];
+        for (k, row) in tail.iter_mut().enumerate() {
+            let f = row[c] / pivot_row[c];
+            row.iter_mut()
+                .zip(pivot_row)
+                .skip(c)
+                .for_each(|(x, p)| *x -= f * p);
+            b[c + 1 + k] -= f * b[c];
         }
     }
     let mut x = vec![0.0; n];

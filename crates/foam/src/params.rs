@@ -89,7 +89,7 @@ impl FoamParams {
 
 /// Compression-positive nominal stress of `law` in uniaxial stress at compression strain `e`.
 pub(crate) fn compression_stress(law: &Hyperfoam, e: f64) -> Result<f64, FoamError> {
-    if !(e < 1.0) {
+    if e.is_nan() || e >= 1.0 {
         return Err(FoamError::Param(format!(
             "compression strain {e} is not below 1"
         )));
