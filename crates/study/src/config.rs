@@ -210,8 +210,10 @@ impl StudyFile {
         let text = std::fs::read_to_string(path).map_err(|e| StudyError::io(path, e))?;
         let mut s: StudyFile = toml::from_str(&text)
             .map_err(|e| StudyError::input(path, e.to_string().trim_end().to_string()))?;
+        // `Path::new("study.toml").parent()` is `Some("")`: that is the current directory.
         s.dir = path
             .parent()
+            .filter(|d| !d.as_os_str().is_empty())
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
         s.path = path.to_path_buf();
         s.validate()?;
