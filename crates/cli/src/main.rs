@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod foam;
 mod material;
+mod pressure;
 mod seat;
 mod solve;
 mod study;
@@ -19,6 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Comfort metrics of pressure maps: zones, Mergl criteria, subject correlation, pictures.
+    Pressure(pressure::PressureArgs),
     /// Benchmarks: `seatlab bench fem` times the nonlinear FE solver on a hyperfoam block.
     Bench(bench::BenchArgs),
     /// Evaluate the hyperelastic materials of a deck: moduli, Drucker limits, stress-strain curves.
@@ -36,6 +39,7 @@ enum Command {
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Pressure(a) => pressure::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Material(a) => material::run(a),
         Command::Foam(a) => foam::run(a),
