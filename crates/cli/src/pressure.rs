@@ -134,21 +134,31 @@ pub fn run(a: PressureArgs) -> Result<()> {
 
 fn mat_of(name: &str) -> Result<MatSpec> {
     if name.ends_with(".toml") {
-        let text = std::fs::read_to_string(name).with_context(|| format!("reading mat file {name}"))?;
+        let text =
+            std::fs::read_to_string(name).with_context(|| format!("reading mat file {name}"))?;
         return MatSpec::from_toml_str(&text).with_context(|| format!("in {name}"));
     }
     Ok(MatSpec::preset(name)?)
 }
 
 fn occupant_of(s: Option<&str>) -> Result<Occupant> {
-    let Some(s) = s else { return Ok(Occupant::m50()) };
+    let Some(s) = s else {
+        return Ok(Occupant::m50());
+    };
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if !(2..=3).contains(&parts.len()) {
         bail!("--subject expects STATURE,MASS[,m|f], got '{s}'");
     }
-    let num = |t: &str, what: &str| t.parse::<f64>().with_context(|| format!("--subject: {what} '{t}' is not a number"));
+    let num = |t: &str, what: &str| {
+        t.parse::<f64>()
+            .with_context(|| format!("--subject: {what} '{t}' is not a number"))
+    };
     let stature = num(parts[0], "stature")?;
-    let stature_mm = if stature > 300.0 { stature } else { stature * 10.0 };
+    let stature_mm = if stature > 300.0 {
+        stature
+    } else {
+        stature * 10.0
+    };
     let sex = match parts.get(2).map(|t| t.to_ascii_lowercase()) {
         None => Sex::Male,
         Some(t) if t == "m" || t == "male" => Sex::Male,
@@ -161,13 +171,20 @@ fn occupant_of(s: Option<&str>) -> Result<Occupant> {
 fn window_of(s: Option<&str>) -> Result<Option<(usize, usize)>> {
     let Some(s) = s else { return Ok(None) };
     let (a, b) = s.split_once(':').unwrap_or((s, s));
-    let p = |t: &str| t.trim().parse::<usize>().with_context(|| format!("--frames expects FIRST:LAST, got '{s}'"));
+    let p = |t: &str| {
+        t.trim()
+            .parse::<usize>()
+            .with_context(|| format!("--frames expects FIRST:LAST, got '{s}'"))
+    };
     Ok(Some((p(a)?, p(b)?)))
 }
 
 fn read_map_file(path: &Path, o: &MapOptions, mat: &MatSpec) -> Result<Recording> {
     let unit = o.units.as_deref().map(str::parse).transpose()?;
-    let ropts = ReadOptions { unit, pitch_mm: (mat.pitch_row_mm, mat.pitch_col_mm) };
+    let ropts = ReadOptions {
+        unit,
+        pitch_mm: (mat.pitch_row_mm, mat.pitch_col_mm),
+    };
     let rec = match o.format {
         FormatArg::Auto => read::read_file(path, &ropts)?,
         f => {
@@ -187,10 +204,18 @@ fn read_map_file(path: &Path, o: &MapOptions, mat: &MatSpec) -> Result<Recording
 /// Analyses each sensor's window mean: (sensor name, analysis) in sensor order.
 fn analyse_recording(rec: &Recording, o: &MapOptions) -> Result<Vec<(String, Analysis)>> {
     let occupant = occupant_of(o.subject.as_deref())?;
-    let align = AlignOverride { shift_x_mm: o.shift_x, shift_forward_mm: o.shift_forward, flip: o.flip, swap_left_right: o.swap_lr };
+    let align = AlignOverride {
+        shift_x_mm: o.shift_x,
+        shift_forward_mm: o.shift_forward,
+        flip: o.flip,
+        swap_left_right: o.swap_lr,
+    };
     let maps = rec.window_mean(window_of(o.frames.as_deref())?)?;
     if maps.len() > 2 {
-        bail!("{} sensors per frame: expected 1 (cushion or backrest) or 2 (cushion, backrest)", maps.len());
+        bail!(
+            "{} sensors per frame: expected 1 (cushion or backrest) or 2 (cushion, backrest)",
+            maps.len()
+        );
     }
     let single = match o.part {
         PartArg::Cushion => Part::Cushion,
@@ -201,7 +226,13 @@ fn analyse_recording(rec: &Recording, o: &MapOptions) -> Result<Vec<(String, Ana
         .enumerate()
         .map(|(i, (name, m))| {
             let part = if i == 1 { Part::Backrest } else { single };
-            let opts = AnalysisOptions { part, occupant, align, symmetrise: o.symmetrise, lateral_gap_fill: o.edge_fill };
+            let opts = AnalysisOptions {
+                part,
+                occupant,
+                align,
+                symmetrise: o.symmetrise,
+                lateral_gap_fill: o.edge_fill,
+            };
             (name, analyse(&m, &opts))
         })
         .collect())
@@ -212,15 +243,30 @@ fn analyze(a: AnalyzeArgs) -> Result<()> {
     let rec = read_map_file(&a.map, &a.opts, &mat)?;
     let results = analyse_recording(&rec, &a.opts)?;
     if let Some(p) = &a.picture {
-        let titles: Vec<String> = results.iter().map(|(n, r)| format!("{} — {n}", part_name(r))).collect();
-        let panels: Vec<MapPanel> = results.iter().zip(&titles).map(|((_, r), t)| MapPanel { title: t, map: &r.map, body: r.body_map.as_ref() }).collect();
+        let titles: Vec<String> = results
+            .iter()
+            .map(|(n, r)| format!("{} — {n}", part_name(r)))
+            .collect();
+        let panels: Vec<MapPanel> = results
+            .iter()
+            .zip(&titles)
+            .map(|((_, r), t)| MapPanel {
+                title: t,
+                map: &r.map,
+                body: r.body_map.as_ref(),
+            })
+            .collect();
         pressure_map(p, &panels, None)?;
     }
     if let Some(p) = &a.csv {
-        std::fs::write(p, zone_csv(&results)).with_context(|| format!("writing {}", p.display()))?;
+        std::fs::write(p, zone_csv(&results))
+            .with_context(|| format!("writing {}", p.display()))?;
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&analyze_json(&a.map, &rec, &mat, &results))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&analyze_json(&a.map, &rec, &mat, &results))?
+        );
     } else {
         print_tables(&a.map, &rec, &results);
     }
@@ -234,7 +280,12 @@ fn part_name(a: &Analysis) -> &'static str {
     }
 }
 
-fn analyze_json(path: &Path, rec: &Recording, mat: &MatSpec, results: &[(String, Analysis)]) -> Value {
+fn analyze_json(
+    path: &Path,
+    rec: &Recording,
+    mat: &MatSpec,
+    results: &[(String, Analysis)],
+) -> Value {
     let frames: Vec<Value> = rec
         .frames
         .iter()
@@ -255,7 +306,10 @@ fn analyze_json(path: &Path, rec: &Recording, mat: &MatSpec, results: &[(String,
             json!({ "frame": f.number, "sensors": sensors })
         })
         .collect();
-    let analyses: Vec<Value> = results.iter().map(|(n, r)| json!({ "sensor": n, "analysis": r })).collect();
+    let analyses: Vec<Value> = results
+        .iter()
+        .map(|(n, r)| json!({ "sensor": n, "analysis": r }))
+        .collect();
     json!({
         "file": path.display().to_string(), "format": rec.format, "units": rec.unit.label(),
         "mat": mat.name, "frames": frames, "analysis_units": { "pressure": "kPa", "area": "cm2", "load": "N", "position": "mm" },
@@ -267,14 +321,30 @@ fn zone_csv(results: &[(String, Analysis)]) -> String {
     let mut s = String::from("part,zone,name,load_pct,load_n,max_kpa,mean_kpa,contact_area_cm2\n");
     for (_, r) in results {
         for z in &r.zones {
-            s += &format!("{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4}\n", part_name(r), z.zone, z.name, z.load_pct, z.load_n, z.max_kpa, z.mean_kpa, z.contact_area_cm2);
+            s += &format!(
+                "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4}\n",
+                part_name(r),
+                z.zone,
+                z.name,
+                z.load_pct,
+                z.load_n,
+                z.max_kpa,
+                z.mean_kpa,
+                z.contact_area_cm2
+            );
         }
     }
     s
 }
 
 fn print_tables(path: &Path, rec: &Recording, results: &[(String, Analysis)]) {
-    println!("{}: {:?}, {} frame(s), values in {}", path.display(), rec.format, rec.frames.len(), rec.unit);
+    println!(
+        "{}: {:?}, {} frame(s), values in {}",
+        path.display(),
+        rec.format,
+        rec.frames.len(),
+        rec.unit
+    );
     for (name, r) in results {
         let t = &r.totals;
         println!(
@@ -286,43 +356,90 @@ fn print_tables(path: &Path, rec: &Recording, results: &[(String, Analysis)]) {
             t.peak_kpa,
             r.symmetry.index_pct
         );
-        println!("{:>4} {:<18} {:>8} {:>9} {:>9} {:>9}", "zone", "name", "load %", "max kPa", "mean kPa", "area cm²");
+        println!(
+            "{:>4} {:<18} {:>8} {:>9} {:>9} {:>9}",
+            "zone", "name", "load %", "max kPa", "mean kPa", "area cm²"
+        );
         for z in &r.zones {
-            println!("{:>4} {:<18} {:>8.2} {:>9.2} {:>9.2} {:>9.1}", z.zone, z.name, z.load_pct, z.max_kpa, z.mean_kpa, z.contact_area_cm2);
+            println!(
+                "{:>4} {:<18} {:>8.2} {:>9.2} {:>9.2} {:>9.1}",
+                z.zone, z.name, z.load_pct, z.max_kpa, z.mean_kpa, z.contact_area_cm2
+            );
         }
         let a = &r.assessment;
-        println!("Mergl criteria: {} of {} met, discomfort score {:.3}", a.passed, a.checks.len(), a.discomfort_score);
+        println!(
+            "Mergl criteria: {} of {} met, discomfort score {:.3}",
+            a.passed,
+            a.checks.len(),
+            a.discomfort_score
+        );
         for c in a.checks.iter().filter(|c| !c.pass) {
-            println!("  zone {:>2} {:?} = {:.2} outside {:?} by {:.2}", c.zone, c.quantity, c.value, (c.range.lo, c.range.hi), c.distance);
+            println!(
+                "  zone {:>2} {:?} = {:.2} outside {:?} by {:.2}",
+                c.zone,
+                c.quantity,
+                c.value,
+                (c.range.lo, c.range.hi),
+                c.distance
+            );
         }
     }
 }
 
 fn compare(a: CompareArgs) -> Result<()> {
     let mat = mat_of(&a.opts.mat)?;
-    let load = |p: &Path| -> Result<Vec<(String, Analysis)>> { analyse_recording(&read_map_file(p, &a.opts, &mat)?, &a.opts) };
+    let load = |p: &Path| -> Result<Vec<(String, Analysis)>> {
+        analyse_recording(&read_map_file(p, &a.opts, &mat)?, &a.opts)
+    };
     let sim = load(&a.sim)?;
-    let subjects = a.subjects.iter().map(|p| load(p)).collect::<Result<Vec<_>>>()?;
+    let subjects = a
+        .subjects
+        .iter()
+        .map(|p| load(p))
+        .collect::<Result<Vec<_>>>()?;
     let mut out = Vec::new();
     for (i, (_, s)) in sim.iter().enumerate() {
-        let group: Vec<_> = subjects.iter().filter_map(|sub| sub.get(i)).map(|(_, r)| r.zones.clone()).collect();
-        let Some(c) = correlate(&group, &s.zones) else { continue };
+        let group: Vec<_> = subjects
+            .iter()
+            .filter_map(|sub| sub.get(i))
+            .map(|(_, r)| r.zones.clone())
+            .collect();
+        let Some(c) = correlate(&group, &s.zones) else {
+            continue;
+        };
         if let Some(dir) = &a.plot_dir {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
             for ext in ["png", "svg"] {
-                spider(&dir.join(format!("{}_spider.{ext}", part_name(s))), &from_correlation(&c, part_name(s)))?;
+                spider(
+                    &dir.join(format!("{}_spider.{ext}", part_name(s))),
+                    &from_correlation(&c, part_name(s)),
+                )?;
             }
         }
         if !a.json {
-            println!("{}: {} of {} parameters correlated ({:.1} %)", part_name(s), c.correlated, c.parameters.len(), c.percent);
+            println!(
+                "{}: {} of {} parameters correlated ({:.1} %)",
+                part_name(s),
+                c.correlated,
+                c.parameters.len(),
+                c.percent
+            );
             for p in c.parameters.iter().filter(|p| !p.correlated) {
-                println!("  zone {:>2} {:?}: simulation {:.2} outside subjects' [{:.2}, {:.2}]", p.zone, p.quantity, p.sim, p.min, p.max);
+                println!(
+                    "  zone {:>2} {:?}: simulation {:.2} outside subjects' [{:.2}, {:.2}]",
+                    p.zone, p.quantity, p.sim, p.min, p.max
+                );
             }
         }
         out.push(json!({ "part": part_name(s), "subjects": group.len(), "correlation": c }));
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&json!({ "sim": a.sim.display().to_string(), "parts": out }))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &json!({ "sim": a.sim.display().to_string(), "parts": out })
+            )?
+        );
     }
     Ok(())
 }
