@@ -209,6 +209,14 @@ pub fn build_pair(
             what: "surface interaction",
             name: def.interaction.clone(),
         })?;
+    if def.two_pass {
+        return Err(ContactError::Invalid {
+            keyword: KW,
+            line: def.line,
+            message: "two-pass contact is not implemented; swap slave and master or use one pass"
+                .into(),
+        });
+    }
     let (slave, facets) = slave_side(model, def)?;
     let master = master_side(model, def)?;
     // Penalty scale from the slave side (the master's if the slave has no material).

@@ -53,6 +53,9 @@ fn undefined_and_empty_surfaces_name_the_keyword_and_line() {
     let mut m = plate_model(0.5);
     m.interactions.contact_pairs[0].interaction = "GLUE".into();
     assert!(err(&m).contains("surface interaction 'GLUE' is not defined"));
+    let mut m = plate_model(0.5);
+    m.interactions.contact_pairs[0].two_pass = true;
+    assert!(err(&m).contains("two-pass contact is not implemented"));
 }
 
 #[test]
