@@ -222,7 +222,11 @@ pub fn run(
         };
     let mut pop = evaluate(initial, 1, &mut records);
     let use_archive = matches!(algorithm, Algorithm::Moga2(_));
+    // Feasible non-dominated designs found so far, updated one record at a time.
     let mut archive: Vec<usize> = Vec::new();
+    for &i in &pop {
+        archive_insert(&mut archive, i, &records);
+    }
     let fitness_of = |ids: &[usize], records: &[Record], n: usize| {
         let f: Vec<Vec<f64>> = ids.iter().map(|&i| records[i].f.clone()).collect();
         let cv: Vec<f64> = ids.iter().map(|&i| records[i].cv).collect();
@@ -230,9 +234,6 @@ pub fn run(
         (sel.into_iter().map(|k| ids[k]).collect::<Vec<usize>>(), fit)
     };
     let (mut pop_sorted, mut fit) = fitness_of(&pop, &records, settings.population);
-    if use_archive {
-        archive = front_of(&pop, &records);
-    }
     for generation in 2..=settings.generations {
         let parents = Parents {
             x: pop_sorted
@@ -252,31 +253,41 @@ pub fn run(
             }
         };
         let kids = evaluate(children, generation, &mut records);
-        let mut pool: Vec<usize> = pop_sorted
-            .iter()
-            .copied()
-            .chain(kids.iter().copied())
-            .collect();
-        if use_archive {
-            // MOGA-II elitism: the non-dominated archive joins the selection pool.
-            let a: Vec<usize> = archive
+        for &k in &kids {
+            archive_insert(&mut archive, k, &records);
+        }
+        let (p, f) = if use_archive && archive.len() >= settings.population {
+            // MOGA-II elitism: the archive is the first front of population ∪ offspring ∪
+            // archive; when it fills the population, thin it by crowding distance.
+            let f: Vec<Vec<f64>> = records.iter().map(|r| r.f.clone()).collect();
+            let cd = pareto::crowding_distance(&f, &archive);
+            let mut order: Vec<usize> = (0..archive.len()).collect();
+            order.sort_by(|&a, &b| cd[b].total_cmp(&cd[a]));
+            order.truncate(settings.population);
+            let fit = Fitness {
+                rank: vec![0; order.len()],
+                crowding: order.iter().map(|&o| cd[o]).collect(),
+            };
+            (order.iter().map(|&o| archive[o]).collect(), fit)
+        } else {
+            let mut pool: Vec<usize> = pop_sorted
                 .iter()
                 .copied()
                 .chain(kids.iter().copied())
                 .collect();
-            archive = front_of(&a, &records);
-            pool.extend(archive.iter().copied().filter(|i| !pop_sorted.contains(i)));
-            pool.sort_unstable();
-            pool.dedup();
-        }
-        let (p, f) = fitness_of(&pool, &records, settings.population);
+            if use_archive {
+                pool.extend(archive.iter().copied());
+                pool.sort_unstable();
+                pool.dedup();
+            }
+            fitness_of(&pool, &records, settings.population)
+        };
         pop_sorted = p;
         fit = f;
         pop = pop_sorted.clone();
     }
     let final_front = front_of(&pop, &records);
-    let all: Vec<usize> = (0..records.len()).collect();
-    let archive_front = front_of(&all, &records);
+    let archive_front = archive;
     Ok(Outcome {
         records,
         final_population: pop,
@@ -284,6 +295,23 @@ pub fn run(
         archive_front,
         seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Adds record `id` to the archive of feasible non-dominated designs if no member
+/// dominates it or has the same objectives, and drops the members it dominates.
+fn archive_insert(archive: &mut Vec<usize>, id: usize, records: &[Record]) {
+    let r = &records[id];
+    if r.cv != 0.0 {
+        return;
+    }
+    if archive
+        .iter()
+        .any(|&a| records[a].f == r.f || pareto::dominates(&records[a].f, 0.0, &r.f, 0.0))
+    {
+        return;
+    }
+    archive.retain(|&a| !pareto::dominates(&r.f, 0.0, &records[a].f, 0.0));
+    archive.push(id);
 }
 
 /// Feasible non-dominated record ids among `ids`, without duplicate objective vectors.
