@@ -60,7 +60,7 @@ def mlp_ensemble(x, y, tx):
     xs, ys = StandardScaler().fit(x), StandardScaler().fit(y[:, None])
     preds = []
     for seed in range(5):
-        m = MLPRegressor((8,), activation="tanh", solver="lbfgs", alpha=1e-4, max_iter=3000, random_state=seed)
+        m = MLPRegressor(hidden_layer_sizes=(8,), activation="tanh", solver="lbfgs", alpha=1e-4, max_iter=3000, random_state=seed)
         m.fit(xs.transform(x), ys.transform(y[:, None]).ravel())
         preds.append(ys.inverse_transform(m.predict(xs.transform(tx))[:, None]).ravel())
     return np.mean(preds, axis=0)
