@@ -5,7 +5,7 @@
 use seatlab_comfort::mat::MatSpec;
 use seatlab_comfort::synthetic::AnalyticField;
 use serde_json::Value;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn data(name: &str) -> PathBuf {
@@ -146,7 +146,7 @@ fn malformed_input_fails_with_file_line_and_column() {
 }
 
 /// Writes the analytic cushion field, scaled by `k`, as a plain CSV matrix in kPa.
-fn write_map(path: &PathBuf, k: f64) {
+fn write_map(path: &Path, k: f64) {
     let mat = MatSpec::ideal();
     let m = AnalyticField::cushion(&mat)
         .scaled(k)
