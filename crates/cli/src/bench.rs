@@ -1,8 +1,12 @@
 //! `seatlab bench fem [--dofs N ...]`: the hyperfoam block benchmark of `seatlab_fem::bench`
 //! (time per Newton iteration split into assembly, factorisation and solve, total time, peak
-//! memory), one line block per requested size.
+//! memory), one line block per requested size; `seatlab bench ccx` runs the same block
+//! against CalculiX on the identical deck (see `bench_ccx.rs`).
 
 use seatlab_fem::SolverParams;
+
+#[path = "bench_ccx.rs"]
+mod bench_ccx;
 
 #[derive(clap::Args)]
 pub struct BenchArgs {
@@ -21,6 +25,8 @@ pub enum BenchTarget {
         #[arg(long, default_value_t = 0)]
         threads: usize,
     },
+    /// The same block against CalculiX ccx on the identical deck, in the same run.
+    Ccx(bench_ccx::CcxArgs),
 }
 
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
@@ -37,5 +43,6 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             }
             Ok(())
         }
+        BenchTarget::Ccx(a) => bench_ccx::run(a),
     }
 }
