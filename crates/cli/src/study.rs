@@ -2,7 +2,7 @@
 //! the optimiser / response-surface benchmarks. Thin: parses arguments, calls
 //! `seatlab-study`, prints what it returns.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
@@ -59,7 +59,7 @@ struct BenchArgs {
     dump: Option<PathBuf>,
 }
 
-fn load(p: &PathBuf) -> Result<StudyFile> {
+fn load(p: &Path) -> Result<StudyFile> {
     Ok(StudyFile::load(p)?)
 }
 
@@ -88,7 +88,10 @@ pub fn run(args: StudyArgs) -> Result<()> {
         Step::Fit { study } => {
             let s = load(&study)?;
             let r = workflow::run_fit(&s)?;
-            eprintln!("{:<24} {:<20} {:>12} {:>8} {:>12} {:>8}", "output", "technique", "CV MAE", "CV R²", "val MAE", "val R²");
+            eprintln!(
+                "{:<24} {:<20} {:>12} {:>8} {:>12} {:>8}",
+                "output", "technique", "CV MAE", "CV R²", "val MAE", "val R²"
+            );
             for row in &r.table {
                 eprintln!(
                     "{:<24} {:<20} {:>12.5} {:>8.4} {:>12.5} {:>8.4}{}",
@@ -106,7 +109,10 @@ pub fn run(args: StudyArgs) -> Result<()> {
         Step::Optimize { study } => {
             let s = load(&study)?;
             let r = workflow::run_optimize(&s)?;
-            eprintln!("{} evaluations ({} failed), {} Pareto designs, {:.3} s", r.evaluations, r.failed, r.pareto, r.seconds);
+            eprintln!(
+                "{} evaluations ({} failed), {} Pareto designs, {:.3} s",
+                r.evaluations, r.failed, r.pareto, r.seconds
+            );
             print(&r);
         }
         Step::Rank { study, verify } => {
@@ -124,9 +130,15 @@ fn bench(b: BenchArgs) -> Result<()> {
         if b.json {
             print(&r);
         } else {
-            println!("{}: {} training points, {} test points", r.function, r.train, r.test);
+            println!(
+                "{}: {} training points, {} test points",
+                r.function, r.train, r.test
+            );
             for s in &r.scores {
-                println!("  {:<20} R² {:.5}  MAE {:.5}  fit {:.2} s", s.technique, s.r2, s.mae, s.fit_seconds);
+                println!(
+                    "  {:<20} R² {:.5}  MAE {:.5}  fit {:.2} s",
+                    s.technique, s.r2, s.mae, s.fit_seconds
+                );
             }
         }
         return Ok(());
@@ -146,9 +158,19 @@ fn bench(b: BenchArgs) -> Result<()> {
             r.problem, r.algorithm, r.population, r.generations, r.normalisation.reference_point
         );
         for s in &r.seeds {
-            println!("  seed {:>2}: HV {:.5}  IGD {:.5}  {:.3} s  ({} points)", s.seed, s.hypervolume, s.igd, s.seconds, s.front.len());
+            println!(
+                "  seed {:>2}: HV {:.5}  IGD {:.5}  {:.3} s  ({} points)",
+                s.seed,
+                s.hypervolume,
+                s.igd,
+                s.seconds,
+                s.front.len()
+            );
         }
-        println!("  median : HV {:.5}  IGD {:.5}  {:.3} s", r.median.hypervolume, r.median.igd, r.median.seconds);
+        println!(
+            "  median : HV {:.5}  IGD {:.5}  {:.3} s",
+            r.median.hypervolume, r.median.igd, r.median.seconds
+        );
     }
     Ok(())
 }

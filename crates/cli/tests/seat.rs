@@ -171,9 +171,6 @@ fn user_mesh_seat_builds() {
         assert!(dir.join("out").join(f).exists(), "{f}");
     }
     let m = seatlab_io::read_inp(&dir.join("out/seat.inp")).unwrap();
-    assert_eq!(
-        m.element_materials().unwrap()[0].name,
-        "ID08"
-    );
+    assert_eq!(m.element_materials().unwrap()[0].name, "ID08");
     std::fs::remove_dir_all(&dir).ok();
 }

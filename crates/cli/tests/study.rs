@@ -11,11 +11,19 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn seatlab(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_seatlab")).args(args).current_dir(dir).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_seatlab"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
 }
 
 fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "failed: {}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     serde_json::from_slice(&o.stdout).unwrap()
 }
 
@@ -75,9 +83,15 @@ seed = 4
     assert!((3..=4).contains(&failed), "{failed} failed");
     assert_eq!(calls(&dir), 20);
     let results = std::fs::read_to_string(dir.join("out/results.csv")).unwrap();
-    assert!(results.contains("exited with") && results.contains("solver diverged"), "{results}");
+    assert!(
+        results.contains("exited with") && results.contains("solver diverged"),
+        "{results}"
+    );
     assert!(results.contains("not a JSON object"), "{results}");
-    assert_eq!(results.lines().filter(|l| l.contains(",ok,")).count(), 20 - failed);
+    assert_eq!(
+        results.lines().filter(|l| l.contains(",ok,")).count(),
+        20 - failed
+    );
     // The rerun answers the finished runs from runs.jsonl and retries only the failed.
     let second = json(&seatlab(&["study", "doe", "study.toml"], &dir));
     assert_eq!(second["reused"].as_u64().unwrap() as usize, 20 - failed);
@@ -157,7 +171,10 @@ weight = 0.5
     let fit = json(&seatlab(&["study", "fit", "study.toml"], &dir));
     // f1 = 4x1² + 4x2² is an exact quadratic: the polynomial wins with R² = 1.
     let rows = fit["table"].as_array().unwrap();
-    let f1_poly = rows.iter().find(|r| r["output"] == "f1" && r["technique"] == "polynomial-2").unwrap();
+    let f1_poly = rows
+        .iter()
+        .find(|r| r["output"] == "f1" && r["technique"] == "polynomial-2")
+        .unwrap();
     assert!(f1_poly["cv_r2"].as_f64().unwrap() > 1.0 - 1e-9 && f1_poly["chosen"] == true);
     for f in ["rsm_accuracy.csv", "rsm_choice.json", "pred_vs_true_f1.png"] {
         assert!(dir.join("out").join(f).exists(), "{f}");
@@ -168,10 +185,19 @@ weight = 0.5
     let rank = json(&seatlab(&["study", "rank", "study.toml", "--verify"], &dir));
     assert_eq!(rank["top"].as_array().unwrap().len(), 5);
     // BNH's objectives are quadratics, fitted exactly: surrogate = truth to round-off.
-    assert!(rank["max_relative_error_percent"].as_f64().unwrap() < 1e-6, "{rank}");
+    assert!(
+        rank["max_relative_error_percent"].as_f64().unwrap() < 1e-6,
+        "{rank}"
+    );
     let ver = std::fs::read_to_string(dir.join("out/verification.csv")).unwrap();
     assert_eq!(ver.lines().count(), 1 + 5 * 4);
-    for f in ["pareto.csv", "pareto.png", "ranking.csv", "top.csv", "optimize_history.csv"] {
+    for f in [
+        "pareto.csv",
+        "pareto.png",
+        "ranking.csv",
+        "top.csv",
+        "optimize_history.csv",
+    ] {
         assert!(dir.join("out").join(f).exists(), "{f}");
     }
 }
@@ -189,20 +215,38 @@ const VARS: &str = "[[variable]]\nname = \"a\"\nlower = 0.0\nupper = 1.0\n[[vari
 #[test]
 fn bad_study_files_give_clear_errors() {
     let cmd = "[evaluator]\ncommand = [\"true\"]\noutputs = [\"y\"]\n";
-    let nine: String = (1..=9).map(|i| format!("[[variable]]\nname = \"v{i}\"\nlower = 0.0\nupper = 1.0\n")).collect();
-    let e = study_error(&format!("{nine}{cmd}[[doe]]\nalgorithm = \"fractional_factorial\"\nruns = 8\n"));
-    assert!(e.contains("bad.toml") && e.contains("9 factors do not fit") && e.contains("8 runs"), "{e}");
-    let e = study_error(&format!("{VARS}{cmd}[[doe]]\nalgorithm = \"plackett_burman\"\n[optimize]\n[[optimize.objective]]\noutput = \"nope\"\nsense = \"minimize\"\n"));
-    assert!(e.contains("unknown output 'nope'") && e.contains("outputs: y"), "{e}");
-    let e = study_error(&format!("[[variable]]\nname = \"a\"\nlower = 2.0\nupper = 1.0\n{cmd}"));
+    let nine: String = (1..=9)
+        .map(|i| format!("[[variable]]\nname = \"v{i}\"\nlower = 0.0\nupper = 1.0\n"))
+        .collect();
+    let e = study_error(&format!(
+        "{nine}{cmd}[[doe]]\nalgorithm = \"fractional_factorial\"\nruns = 8\n"
+    ));
+    assert!(
+        e.contains("bad.toml") && e.contains("9 factors do not fit") && e.contains("8 runs"),
+        "{e}"
+    );
+    let e = study_error(&format!(
+        "{VARS}{cmd}[[doe]]\nalgorithm = \"plackett_burman\"\n[optimize]\n[[optimize.objective]]\noutput = \"nope\"\nsense = \"minimize\"\n"
+    ));
+    assert!(
+        e.contains("unknown output 'nope'") && e.contains("outputs: y"),
+        "{e}"
+    );
+    let e = study_error(&format!(
+        "[[variable]]\nname = \"a\"\nlower = 2.0\nupper = 1.0\n{cmd}"
+    ));
     assert!(e.contains("variable 'a'") && e.contains("empty"), "{e}");
-    let e = study_error(&format!("{VARS}{cmd}[[doe]]\nalgorithm = \"lhs\"\nrunz = 3\n"));
+    let e = study_error(&format!(
+        "{VARS}{cmd}[[doe]]\nalgorithm = \"lhs\"\nrunz = 3\n"
+    ));
     assert!(e.contains("runz") && e.contains("line"), "{e}");
     let e = study_error(&format!("{VARS}[evaluator\n"));
     assert!(e.contains("line 13"), "{e}");
     let e = study_error(&format!("{VARS}[evaluator]\nfunction = \"rosen\"\n"));
     assert!(e.contains("unknown function 'rosen'"), "{e}");
-    let e = study_error(&format!("{VARS}{cmd}[[doe]]\nalgorithm = \"fractional_factorial\"\nruns = 64\n"));
+    let e = study_error(&format!(
+        "{VARS}{cmd}[[doe]]\nalgorithm = \"fractional_factorial\"\nruns = 64\n"
+    ));
     assert!(e.contains("exceed the full factorial"), "{e}");
 }
 
@@ -210,15 +254,35 @@ fn bad_study_files_give_clear_errors() {
 fn bench_reports_hypervolume_igd_and_fronts_as_json() {
     let dir = tmp("bench");
     let o = seatlab(
-        &["study", "bench", "--problem", "tnk", "--algorithm", "nsga2", "--seeds", "2", "--population", "20", "--generations", "10", "--json"],
+        &[
+            "study",
+            "bench",
+            "--problem",
+            "tnk",
+            "--algorithm",
+            "nsga2",
+            "--seeds",
+            "2",
+            "--population",
+            "20",
+            "--generations",
+            "10",
+            "--json",
+        ],
         &dir,
     );
     let r = json(&o);
     assert_eq!(r["seeds"].as_array().unwrap().len(), 2);
-    assert_eq!(r["normalisation"]["reference_point"], serde_json::json!([1.1, 1.1]));
+    assert_eq!(
+        r["normalisation"]["reference_point"],
+        serde_json::json!([1.1, 1.1])
+    );
     let front = r["seeds"][0]["front"].as_array().unwrap();
     assert!(!front.is_empty() && front[0].as_array().unwrap().len() == 2);
     assert!(r["median"]["hypervolume"].as_f64().unwrap() > 0.0);
     let o = seatlab(&["study", "bench", "--problem", "rosenbrock"], &dir);
-    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("unknown multi-objective problem"));
+    assert!(
+        !o.status.success()
+            && String::from_utf8_lossy(&o.stderr).contains("unknown multi-objective problem")
+    );
 }
