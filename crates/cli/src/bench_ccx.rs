@@ -31,7 +31,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 use seatlab_fem::{Frame, Observer, SolveInfo, SolverParams};
 use seatlab_io::ccx::{DatKind, parse_dat};
-use seatlab_model::{Model, OutputKind, OutputRequest};
+use seatlab_model::{MaterialLaw, Model, OgdenTerm, OutputKind, OutputRequest};
 
 /// Arguments of `seatlab bench ccx`.
 #[derive(clap::Args)]
@@ -162,8 +162,24 @@ impl Observer for TopForce {
 
 /// The benchmark deck for about `target_dofs` DOFs: fixed increments `dt` (`Some`) or the
 /// automatic incrementation of the fem benchmark (`None`), plus the RF request on TOP.
+///
+/// One-term hyperfoams get a second term with μ₂ = 0 (α₂ = 2, ν₂ = ν₁), the same law: ccx
+/// 2.20 stops with exit status 255 ("matrix found to be singular" in the first iteration) on
+/// `*HYPERFOAM, N=1` for this block, and runs the N = 2 form (seen on the 324-DOF block).
 pub fn deck_model(target_dofs: usize, dt: Option<f64>) -> anyhow::Result<Model> {
     let mut m = seatlab_fem::bench::foam_block_model(target_dofs);
+    for mat in m.materials.values_mut() {
+        if let Some(MaterialLaw::Hyperfoam { terms, nu }) = &mut mat.law
+            && terms.len() == 1
+            && nu.len() == 1
+        {
+            terms.push(OgdenTerm {
+                mu: 0.0,
+                alpha: 2.0,
+            });
+            nu.push(nu[0]);
+        }
+    }
     let step = m
         .steps
         .first_mut()
@@ -288,7 +304,8 @@ fn run_ccx(ccx: &Path, dir: &Path) -> anyhow::Result<(Side, Option<f64>)> {
             "ccx failed ({status}) in {}: {}",
             dir.display(),
             if err.is_empty() {
-                log.lines().rev().take(10).collect::<Vec<_>>().join("\n")
+                let lines: Vec<&str> = log.lines().collect();
+                lines[lines.len().saturating_sub(10)..].join("\n")
             } else {
                 err.join("\n")
             }
