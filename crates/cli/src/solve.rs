@@ -75,7 +75,7 @@ impl Writer<'_> {
         let rf: Vec<[f64; 3]> = (0..n).map(|i| f.reaction(i)).collect();
         let step = f.step + 1;
         self.history
-            .row(step, f.increment, f.total_time, &u, &rf)
+            .row_with_scalars(step, f.increment, f.total_time, &u, &rf, f.history)
             .map_err(|e| e.to_string())?;
         let due = f
             .increment
@@ -170,16 +170,27 @@ fn progress(model: &Model) -> ProgressBar {
 
 pub fn run(a: SolveArgs) -> anyhow::Result<()> {
     let model = seatlab_io::read_inp(&a.deck)?;
-    if model.interactions != Interactions::default() {
-        anyhow::bail!(
-            "{}: contact, rigid bodies, couplings and springs are not yet passed to the solver by `seatlab solve`",
-            a.deck.display()
-        );
-    }
+    // Contact pairs (with their rigid bodies) become solver contributions; couplings and
+    // springs are refused by `build_pairs` with the keyword and line.
+    let pairs = if model.interactions == Interactions::default() {
+        Vec::new()
+    } else {
+        seatlab_contact::build_pairs(&model)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", a.deck.display()))?
+    };
+    let scalars: Vec<String> = pairs
+        .iter()
+        .flat_map(|p| ["CFN", "CFS", "CAREA", "CPRESSMAX"].map(|k| format!("{k}@{}", p.name)))
+        .collect();
+    let contributions: Vec<Box<dyn seatlab_fem::Contribution>> = pairs
+        .into_iter()
+        .map(|p| Box::new(p.pair) as Box<dyn seatlab_fem::Contribution>)
+        .collect();
     std::fs::create_dir_all(&a.output)
         .with_context(|| format!("cannot create output directory {}", a.output.display()))?;
     let dir: &Path = &a.output;
-    let history = History::create(&dir.join("history.csv"), history_columns(&model))?;
+    let history =
+        History::create_with_scalars(&dir.join("history.csv"), history_columns(&model), scalars)?;
     let mut w = Writer {
         model: &model,
         dir: dir.to_path_buf(),
@@ -198,7 +209,7 @@ pub fn run(a: SolveArgs) -> anyhow::Result<()> {
         },
         ..SolverParams::default()
     };
-    let result = seatlab_fem::solve(&model, &params, &mut w);
+    let result = seatlab_fem::solve_with(&model, contributions, &params, &mut w);
     w.bar.finish_and_clear();
     let frames = w.frames;
     match result {

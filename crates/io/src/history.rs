@@ -105,20 +105,36 @@ pub struct History {
     path: PathBuf,
     out: BufWriter<File>,
     columns: Vec<HistoryColumn>,
+    /// Named scalars after the node-set columns (e.g. `CFN@SLAVE` of contact pairs).
+    scalars: Vec<String>,
 }
 
 impl History {
     /// Creates `path` and writes the header.
     pub fn create(path: &Path, columns: Vec<HistoryColumn>) -> Result<Self, OutputError> {
+        Self::create_with_scalars(path, columns, Vec::new())
+    }
+
+    /// Creates `path` with the node-set `columns` followed by named scalar columns (the
+    /// contributions' history values such as `CFN@SLAVE`), and writes the header.
+    pub fn create_with_scalars(
+        path: &Path,
+        columns: Vec<HistoryColumn>,
+        scalars: Vec<String>,
+    ) -> Result<Self, OutputError> {
         let io = |source| OutputError::Io {
             path: path.to_path_buf(),
             source,
         };
         let mut out = BufWriter::new(File::create(path).map_err(io)?);
         let mut head = String::from("step,increment,time");
-        for c in &columns {
+        for h in columns
+            .iter()
+            .map(HistoryColumn::header)
+            .chain(scalars.iter().cloned())
+        {
             head.push(',');
-            head.push_str(&c.header());
+            head.push_str(&h);
         }
         writeln!(out, "{head}")
             .and_then(|_| out.flush())
@@ -127,6 +143,7 @@ impl History {
             path: path.to_path_buf(),
             out,
             columns,
+            scalars,
         })
     }
 
@@ -144,9 +161,30 @@ impl History {
         u: &[[f64; 3]],
         rf: &[[f64; 3]],
     ) -> Result<(), OutputError> {
+        self.row_with_scalars(step, increment, time, u, rf, &[])
+    }
+
+    /// Appends a row; the scalar columns take their values from `scalars` by name (NaN when
+    /// absent).
+    pub fn row_with_scalars(
+        &mut self,
+        step: usize,
+        increment: usize,
+        time: f64,
+        u: &[[f64; 3]],
+        rf: &[[f64; 3]],
+        scalars: &[(String, f64)],
+    ) -> Result<(), OutputError> {
         let mut line = format!("{step},{increment},{time:?}");
         for c in &self.columns {
             line.push_str(&format!(",{:?}", c.value(u, rf)));
+        }
+        for name in &self.scalars {
+            let v = scalars
+                .iter()
+                .find(|(k, _)| k == name)
+                .map_or(f64::NAN, |(_, v)| *v);
+            line.push_str(&format!(",{v:?}"));
         }
         let path = &self.path;
         writeln!(self.out, "{line}")
