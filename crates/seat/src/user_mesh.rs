@@ -63,12 +63,11 @@ pub fn build_user_mesh(spec: &SeatSpec, base_dir: &Path) -> Result<UserSeat, Sea
     let ext = file.extension().and_then(|e| e.to_str()).unwrap_or("");
     let mut model = match ext.to_ascii_lowercase().as_str() {
         "inp" => seatlab_io::read_inp(&file).map_err(|e| bad(&file, e.to_string()))?,
+        "msh" => seatlab_io::msh::read_msh(&file).map_err(|e| bad(&file, e.to_string()))?,
         _ => {
             return Err(bad(
                 &file,
-                format!(
-                    "cannot read '.{ext}' meshes: give an Abaqus .inp (Gmsh .msh waits for its reader in seatlab-io)"
-                ),
+                format!("cannot read '.{ext}' meshes: give an Abaqus .inp or a Gmsh .msh (4.1)"),
             ));
         }
     };

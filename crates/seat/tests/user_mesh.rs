@@ -1,4 +1,4 @@
-//! A user's own seat mesh (.inp) with named regions mapped to foams.
+//! A user's own seat mesh (.inp or Gmsh .msh) with named regions mapped to foams.
 
 use seatlab_seat::user_mesh::build_user_mesh;
 use seatlab_seat::{Density, SeatSpec, build, load};
@@ -44,11 +44,59 @@ fn hand_written_block_maps_regions_to_foams() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("element set 'HRAD' is not in the mesh"), "{e}");
-    let msh = toml.replace("block.inp", "block.msh");
-    let e = build_user_mesh(&load::parse(&msh, "u.toml").unwrap(), &dir)
+    let stl = toml.replace("block.inp", "block.stl");
+    let e = build_user_mesh(&load::parse(&stl, "u.toml").unwrap(), &dir)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("cannot read '.msh'"), "{e}");
+    assert!(e.contains("cannot read '.stl'"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The same block as a Gmsh 4.1 mesh (physical volumes SOFT and HARD, physical surface FLOOR
+/// for the rails) gives the same regions, rails and quality.
+#[test]
+fn gmsh_block_maps_physical_groups_to_foams() {
+    let dir = tmp("msh");
+    let mut msh = String::from(
+        "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n3\n3 10 \"SOFT\"\n3 20 \"HARD\"\n\
+         2 30 \"FLOOR\"\n$EndPhysicalNames\n$Entities\n0 0 1 2\n1 0 0 0 40 20 0 1 30 0\n\
+         1 0 0 0 20 20 10 1 10 0\n2 20 0 0 40 20 10 1 20 0\n$EndEntities\n$Nodes\n1 12 1 12\n3 1 0 12\n",
+    );
+    let xyz = [
+        [0, 0, 0],
+        [20, 0, 0],
+        [40, 0, 0],
+        [0, 20, 0],
+        [20, 20, 0],
+        [40, 20, 0],
+        [0, 0, 10],
+        [20, 0, 10],
+        [40, 0, 10],
+        [0, 20, 10],
+        [20, 20, 10],
+        [40, 20, 10],
+    ];
+    (1..=12).for_each(|t| msh += &format!("{t}\n"));
+    xyz.iter()
+        .for_each(|p| msh += &format!("{} {} {}\n", p[0], p[1], p[2]));
+    msh += "$EndNodes\n$Elements\n3 4 1 4\n2 1 3 2\n1 1 2 5 4\n2 2 3 6 5\n\
+            3 1 5 1\n3 1 2 5 4 7 8 11 10\n3 2 5 1\n4 2 3 6 5 8 9 12 11\n$EndElements\n";
+    std::fs::write(dir.join("block.msh"), msh).unwrap();
+    let toml = "[user_mesh]\nfile = \"block.msh\"\nrails = \"floor\"\n\
+                [user_mesh.regions]\nSOFT = \"ID02\"\nHARD = \"ID11\"\n";
+    let seat = build_user_mesh(&load::parse(toml, "u.toml").unwrap(), &dir).unwrap();
+    let m = &seat.model;
+    assert_eq!(m.elements.len(), 2);
+    let mats: Vec<_> = m
+        .element_materials()
+        .unwrap()
+        .iter()
+        .map(|x| x.name.clone())
+        .collect();
+    assert_eq!(mats, ["ID02", "ID11"]);
+    assert_eq!(m.node_sets["RAILS"].len(), 6);
+    assert!((seat.quality.all.min_scaled_jacobian - 1.0).abs() < 1e-12);
+    assert!((seat.quality.all.max_aspect_ratio - 2.0).abs() < 1e-12);
     std::fs::remove_dir_all(&dir).ok();
 }
 
