@@ -1,4 +1,4 @@
-//! A user's own seat: a mesh from CAD (Abaqus `.inp`) whose named element sets are mapped to foams.
+//! A user's own seat: a mesh from CAD (Abaqus `.inp` or Gmsh `.msh` 4.1, physical groups as sets) whose named element sets are mapped to foams.
 //!
 //! ```toml
 //! [user_mesh]
