@@ -13,7 +13,8 @@
 //! moduli μ₀, K₀ by E₀ = 9K₀μ₀/(3K₀ + μ₀).
 
 use crate::geom::facet::FacetKind;
-use seatlab_model::{ElementKind, MaterialLaw, Model, Surface};
+use seatlab_fem::element::shape::face_nodes;
+use seatlab_model::{MaterialLaw, Model, Surface};
 
 /// One facet: its kind and model node indices (unused entries 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,31 +30,6 @@ pub struct Facet {
 impl Facet {
     pub fn nodes(&self) -> &[usize] {
         &self.nodes[..self.kind.num_nodes()]
-    }
-}
-
-/// Face corner/mid-side node tables (local indices), Abaqus face numbers S1…
-fn face_table(kind: ElementKind, face: u8) -> Option<&'static [usize]> {
-    const HEX: [[usize; 4]; 6] = [
-        [0, 1, 2, 3],
-        [4, 7, 6, 5],
-        [0, 4, 5, 1],
-        [1, 5, 6, 2],
-        [2, 6, 7, 3],
-        [3, 7, 4, 0],
-    ];
-    const TET4: [[usize; 3]; 4] = [[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]];
-    const TET10: [[usize; 6]; 4] = [
-        [0, 1, 2, 4, 5, 6],
-        [0, 3, 1, 7, 8, 4],
-        [1, 3, 2, 8, 9, 5],
-        [2, 3, 0, 9, 7, 6],
-    ];
-    let f = (face as usize).checked_sub(1)?;
-    match kind {
-        ElementKind::Hex8 | ElementKind::Hex8FBar => HEX.get(f).map(|a| &a[..]),
-        ElementKind::Tet4 => TET4.get(f).map(|a| &a[..]),
-        ElementKind::Tet10 | ElementKind::Tet10M => TET10.get(f).map(|a| &a[..]),
     }
 }
 
@@ -118,7 +94,7 @@ pub fn element_facets(
             .elements
             .get(f.elem)
             .ok_or_else(|| format!("face of element index {} which does not exist", f.elem))?;
-        let table = face_table(el.kind, f.face).ok_or_else(|| {
+        let table = face_nodes(el.kind, f.face).ok_or_else(|| {
             format!(
                 "element {} ({:?}) has no face S{}",
                 el.label, el.kind, f.face
