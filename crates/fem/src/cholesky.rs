@@ -14,6 +14,13 @@
 //! ‖ΔA‖ ≲ c n u₃₂ ‖L‖‖Lᵀ‖, a preconditioner still close to A unless A is ill conditioned
 //! beyond 1/u₃₂ ≈ 1.7e7). An f32 LLᵀ that meets a non-positive pivot is not attempted
 //! as LBLᵀ: the f64 route takes over.
+//!
+//! The triangular solves with an LLᵀ factor (f32 or f64) are [`trisolve`]'s, parallel over
+//! the subtrees of the nested-dissection tree and the same bit for bit on any number of
+//! threads; faer solves with an LBLᵀ factor and with a simplicial (non-supernodal) one.
+
+#[path = "trisolve.rs"]
+pub mod trisolve;
 
 use crate::sparse::Pattern;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
@@ -24,6 +31,7 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
+use trisolve::TreeSolve;
 
 /// Which symmetric factor is held.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,6 +50,8 @@ pub enum Precision {
 /// The symbolic Cholesky of one pattern and the numeric factor last computed on it.
 pub struct Symmetric {
     symbolic: SymbolicCholesky<usize>,
+    /// The tree-parallel solve plan (`None` for a simplicial structure).
+    tree: Option<TreeSolve>,
     /// Factor values in f64 and f32 (each allocated on first use).
     l_values: Vec<f64>,
     l_single: Vec<f32>,
@@ -79,6 +89,7 @@ impl Symmetric {
         ]);
         let mem = MemBuffer::try_new(req).map_err(|_| "out of memory for factor workspace")?;
         Ok(Symmetric {
+            tree: TreeSolve::new(&symbolic),
             symbolic,
             l_values: Vec::new(),
             l_single: Vec::new(),
@@ -170,6 +181,13 @@ impl Symmetric {
     /// Overwrites `rhs` with the solution by the last factor (no-op before any factor).
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
         let n = rhs.len();
+        if let (Some(tree), Some(Kind::Llt)) = (self.tree.as_mut(), self.kind) {
+            match self.precision {
+                Precision::Single => tree.solve(&self.l_single, rhs),
+                Precision::Double => tree.solve(&self.l_values, rhs),
+            }
+            return;
+        }
         if self.precision == Precision::Single && self.kind.is_some() {
             self.x_single.clear();
             self.x_single.extend(rhs.iter().map(|&v| v as f32));
@@ -206,7 +224,7 @@ pub fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
 
 /// METIS nested dissection of the node graph, expanded to equations: returns the
 /// equation permutation `fwd` (new → old) and its inverse.
-fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String> {
+pub fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String> {
     let nv = p.node_eqs.len();
     let mut order: Vec<usize> = (0..nv).collect();
     if nv > 1 && !p.node_adjncy.is_empty() {
