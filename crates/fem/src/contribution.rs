@@ -32,6 +32,7 @@
 //!    (e.g. `CFN@SEAT`) to the frame handed to the observer.
 
 use crate::dofs::DofMap;
+use crate::system::Target;
 use seatlab_model::{Model, Step};
 
 /// The configuration a contribution is evaluated at.
@@ -119,9 +120,19 @@ pub struct ContributionError {
 /// candidate connectivity, see [`Contribution::candidate_connectivity`]) is an error, so
 /// that a missing [`Update::PatternChanged`] cannot go unnoticed.
 pub struct Sink<'a> {
-    pub(crate) residual: &'a mut [f64],
-    pub(crate) tangent: Option<&'a mut dyn FnMut(usize, usize, f64) -> bool>,
-    pub(crate) missed: Option<(usize, usize)>,
+    residual: &'a mut [f64],
+    tangent: Tangent<'a>,
+    missed: Option<(usize, usize)>,
+}
+
+/// Where a [`Sink`]'s tangent entries go.
+enum Tangent<'a> {
+    /// Residual-only evaluation.
+    Off,
+    /// A caller's function per entry ([`Sink::new`]).
+    Entry(&'a mut dyn FnMut(usize, usize, f64) -> bool),
+    /// The solver's system: blocks are scattered a column at a time, without a call per entry.
+    System(Target<'a>),
 }
 
 impl<'a> Sink<'a> {
@@ -134,7 +145,17 @@ impl<'a> Sink<'a> {
     ) -> Self {
         Sink {
             residual,
-            tangent,
+            tangent: tangent.map_or(Tangent::Off, Tangent::Entry),
+            missed: None,
+        }
+    }
+
+    /// The solver's sink: the residual by global DOF and, for a tangent evaluation, the
+    /// system's matrix.
+    pub(crate) fn with_target(residual: &'a mut [f64], target: Option<Target<'a>>) -> Self {
+        Sink {
+            residual,
+            tangent: target.map_or(Tangent::Off, Tangent::System),
             missed: None,
         }
     }
@@ -146,7 +167,7 @@ impl<'a> Sink<'a> {
 
     /// True if the solver wants the tangent this time (false for residual-only evaluations).
     pub fn wants_tangent(&self) -> bool {
-        self.tangent.is_some()
+        !matches!(self.tangent, Tangent::Off)
     }
 
     /// Adds `value` to the residual at global DOF `dof`.
@@ -156,10 +177,12 @@ impl<'a> Sink<'a> {
 
     /// Adds `value` to K[row, col] (= ∂r_row/∂u_col). Ignored when the tangent is not wanted.
     pub fn add_tangent(&mut self, row: usize, col: usize, value: f64) {
-        if let Some(t) = self.tangent.as_mut()
-            && !t(row, col, value)
-            && self.missed.is_none()
-        {
+        let inside = match &mut self.tangent {
+            Tangent::Off => true,
+            Tangent::Entry(t) => t(row, col, value),
+            Tangent::System(t) => t.add(row, col, value),
+        };
+        if !inside && self.missed.is_none() {
             self.missed = Some((row, col));
         }
     }
@@ -171,13 +194,19 @@ impl<'a> Sink<'a> {
         for (i, &di) in dofs.iter().enumerate() {
             self.add_residual(di, r[i]);
         }
-        // Column by column: the solver's compressed-column search then finds each entry
-        // next to the previous one.
-        if k.len() == n * n && self.wants_tangent() {
-            for (j, &dj) in dofs.iter().enumerate() {
-                for (i, &di) in dofs.iter().enumerate() {
-                    self.add_tangent(di, dj, k[i * n + j]);
-                }
+        if k.len() != n * n || !self.wants_tangent() {
+            return;
+        }
+        if let Tangent::System(t) = &mut self.tangent {
+            let missed = t.add_block(dofs, k);
+            self.missed = self.missed.or(missed);
+            return;
+        }
+        // Column by column: a compressed-column search then finds each entry next to the
+        // previous one.
+        for (j, &dj) in dofs.iter().enumerate() {
+            for (i, &di) in dofs.iter().enumerate() {
+                self.add_tangent(di, dj, k[i * n + j]);
             }
         }
     }
