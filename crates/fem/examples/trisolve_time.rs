@@ -3,7 +3,8 @@
 //! the pattern of a 57 × 57 × 5 hex block (3 DOFs per node, bottom face fixed; the 50 k
 //! DOF indenter deck has 57 × 57 foam cells): faer's `solve_in_place_with_conj` (the
 //! previous preconditioner: f64 → f32, solve, → f64; sequential and `Par::rayon`) against
-//! the tree-parallel solve of `src/trisolve.rs` on 1 and 2 threads. Median and spread of
+//! the tree-parallel solve of `src/trisolve.rs` on 1 and 2 threads, and GMRES's other
+//! product, y = K x (`Pattern::mul`, split in two column halves), on 1 and 2 threads. Median and spread of
 //! the wall time per solve over 21 repetitions each, interleaved; the machine's load
 //! average is printed beside them.
 //!
@@ -90,7 +91,10 @@ fn main() {
         "faer, Par::rayon (2 threads)",
         "tree, 1 thread",
         "tree, 2 threads",
+        "K x, 1 thread",
+        "K x, 2 threads",
     ];
+    let mut y = vec![0.0; n];
     let mut times = vec![Vec::new(); names.len()];
     let mut x = b.clone();
     for _ in 0..REPS {
@@ -101,7 +105,9 @@ fn main() {
                 0 => faer(&mut x, Par::Seq),
                 1 => pools[1].install(|| faer(&mut x, Par::rayon(2))),
                 2 => pools[0].install(|| plan.solve(&l, &mut x)),
-                _ => pools[1].install(|| plan.solve(&l, &mut x)),
+                3 => pools[1].install(|| plan.solve(&l, &mut x)),
+                4 => pools[0].install(|| p.mul(&m.values, &b, &mut y)),
+                _ => pools[1].install(|| p.mul(&m.values, &b, &mut y)),
             }
             t.push(t0.elapsed().as_secs_f64() * 1e3);
         }
