@@ -4,6 +4,7 @@
 //! right-hand side as −K_fp Δu_p on a prescribed column (first iteration only).
 
 use super::System;
+use crate::element::solid::MAX_DOF;
 use crate::sparse::{Hint, NO_BLOCK, PRESCRIBED, Pattern, SharedMut};
 
 /// The arrays the element workers write: f_int and f_ext by global DOF, the right-hand side
@@ -33,51 +34,52 @@ impl System<'_> {
         t: &ElementTargets,
     ) {
         let nodes = &self.model.elements[e].nodes;
-        let gdof = |i: usize| self.dofs.node(nodes[i / 3]).start + i % 3;
-        // SAFETY (all `add`s): exclusive by the caller's contract.
-        for i in 0..nd {
-            unsafe {
-                t.fint.add(gdof(i), fe[i]);
-                t.fext.add(gdof(i), fp[i]);
+        let nn = nd / 3;
+        // The element's global DOFs, their equations and each node's first free row.
+        let mut eqs = [PRESCRIBED; MAX_DOF];
+        let mut r0 = [PRESCRIBED; MAX_DOF / 3];
+        for (a, &n) in nodes.iter().enumerate() {
+            let g = self.dofs.node(n).start;
+            for i in 0..3 {
+                // SAFETY (all `add`s): exclusive by the caller's contract.
+                unsafe {
+                    t.fint.add(g + i, fe[3 * a + i]);
+                    t.fext.add(g + i, fp[3 * a + i]);
+                }
+                eqs[3 * a + i] = self.eq[g + i];
             }
+            r0[a] = self.first[n];
         }
         let Some(ke) = ke else { return };
-        let nn = nd / 3;
         let offs = self.blocks.element(e);
         for b in 0..nn {
-            let gb = self.dofs.node(nodes[b]).start;
-            // Prescribed columns: −K_fp Δu_p into the right-hand side.
-            if let Some(d) = dup {
-                for k in 0..3 {
-                    if self.eq[gb + k] == PRESCRIBED && d[gb + k] != 0.0 {
-                        for i in 0..nd {
-                            let er = self.eq[gdof(i)];
+            for k in 0..3 {
+                let col = 3 * b + k;
+                let ec = eqs[col];
+                if ec == PRESCRIBED {
+                    // Prescribed column: −K_fp Δu_p into the right-hand side.
+                    let gc = self.dofs.node(nodes[b]).start + k;
+                    if let Some(d) = dup.filter(|d| d[gc] != 0.0) {
+                        for (i, &er) in eqs[..nd].iter().enumerate() {
                             if er != PRESCRIBED {
-                                unsafe { t.rhs.add(er, -ke[i * nd + 3 * b + k] * d[gb + k]) };
+                                unsafe { t.rhs.add(er, -ke[i * nd + col] * d[gc]) };
                             }
                         }
                     }
-                }
-            }
-            for a in 0..nn {
-                // Node a's free rows start at `off` in every free column of node b.
-                let off = offs[b * nn + a];
-                if off == NO_BLOCK {
                     continue;
                 }
-                let ga = self.dofs.node(nodes[a]).start;
-                let r0 = self.first[nodes[a]];
-                for k in 0..3 {
-                    let ec = self.eq[gb + k];
-                    if ec == PRESCRIBED {
+                let start = self.pattern.colptr[ec];
+                for a in 0..nn {
+                    // Node a's free rows start at `off` in every free column of node b.
+                    let off = offs[b * nn + a];
+                    if off == NO_BLOCK {
                         continue;
                     }
-                    let base = self.pattern.colptr[ec] + off as usize;
-                    for i in 0..3 {
-                        let er = self.eq[ga + i];
-                        if er != PRESCRIBED {
-                            let v = ke[(3 * a + i) * nd + 3 * b + k];
-                            unsafe { t.values.add(base + er - r0, v) };
+                    let base = start + off as usize;
+                    for i in 3 * a..3 * a + 3 {
+                        if eqs[i] != PRESCRIBED {
+                            let p = base + (eqs[i] - r0[a]);
+                            unsafe { t.values.add(p, ke[i * nd + col]) };
                         }
                     }
                 }
@@ -143,7 +145,8 @@ impl<'a> Target<'a> {
     /// K[dofs[i], dofs[j]] += k[i·n + j] for the dense row-major block `k`, n = `dofs.len()`;
     /// returns the first entry outside the pattern, if any. The same sums as [`Target::add`]
     /// entry by entry, column by column: the block's free rows are sorted by equation once,
-    /// and each column's positions are then found in one forward sweep of its rows.
+    /// and each column's positions are then found in one forward sweep of its rows
+    /// ([`seek`]).
     pub fn add_block(&mut self, dofs: &[usize], k: &[f64]) -> Option<(usize, usize)> {
         let n = dofs.len();
         self.rows.clear();
@@ -169,9 +172,7 @@ impl<'a> Target<'a> {
             let col = &self.pattern.rowidx[start..end];
             let mut at = 0;
             for &(er, i) in &self.rows {
-                if col.get(at) != Some(&er) {
-                    at += col[at..].partition_point(|&r| r < er);
-                }
+                at = seek(col, at, er);
                 if col.get(at) == Some(&er) {
                     self.values[start + at] += k[i * n + j];
                 } else if missed.is_none() {
@@ -180,5 +181,36 @@ impl<'a> Target<'a> {
             }
         }
         missed
+    }
+}
+
+/// The first index i ≥ `from` with `col[i]` ≥ `row` (`col.len()` if none), for sorted `col`
+/// whose entries before `from` are < `row`: an exponential (galloping) search forward from
+/// `from`, then a binary search inside the last step (Bentley & Yao 1976), so that a row
+/// close to the previous one costs a few probes of the cache lines already loaded.
+fn seek(col: &[usize], mut from: usize, row: usize) -> usize {
+    let (mut hi, mut step) = (from, 1);
+    while hi < col.len() && col[hi] < row {
+        from = hi + 1;
+        hi += step;
+        step *= 2;
+    }
+    from + col[from..hi.min(col.len())].partition_point(|&r| r < row)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::seek;
+
+    /// Galloping finds what a binary search over the whole tail finds, from any start.
+    #[test]
+    fn seek_matches_partition_point() {
+        let col: Vec<usize> = (0..200).map(|i| 3 * i + i % 3).collect();
+        for row in 0..650 {
+            let want = col.partition_point(|&r| r < row);
+            for from in 0..=want {
+                assert_eq!(seek(&col, from, row), want, "row {row} from {from}");
+            }
+        }
     }
 }
