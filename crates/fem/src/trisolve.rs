@@ -42,6 +42,13 @@
 //! assumes — instead of an f32 substitution whose error grows with cond(K) · u₃₂.
 //! Dot products use 8 fixed partial sums (vectorisable without reassociation), so the
 //! vector width does not change the bits either.
+//!
+//! Measured (`examples/trisolve_time.rs`: 50 460 equations, f32 factor of 20.7 M entries,
+//! 65 tasks; load average 2.0, medians of 21): faer 16.8 ms per solve, this solve 15.8 ms
+//! on 1 thread and 9.0 ms on 2. The top separator's supernodes (10.8 % of the factor) run
+//! on one thread, which bounds the speed-up on 2 threads at 1.8. On an oversubscribed
+//! machine (load 5–7 on the 2 cores) the gain vanishes: a join then waits for a
+//! descheduled worker.
 
 use faer::sparse::linalg::cholesky::{SymbolicCholesky, SymbolicCholeskyRaw};
 
@@ -103,7 +110,7 @@ const TASKS: usize = 64;
 
 impl TreeSolve {
     /// The plan for `symbolic`, or `None` if faer chose its simplicial (non-supernodal)
-    /// structure.
+    /// structure or the work vector would need indices beyond u32.
     pub fn new(symbolic: &SymbolicCholesky<usize>) -> Option<TreeSolve> {
         let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
             return None;
@@ -114,6 +121,8 @@ impl TreeSolve {
         begin.push(n);
         let val = sn.col_ptr_for_val().to_vec();
         let pat = sn.col_ptr_for_row_idx().to_vec();
+        // Rows and work positions are u32 (half the index traffic of usize).
+        u32::try_from(n).ok()?;
         let rows: Vec<u32> = sn.row_idx().iter().map(|&r| r as u32).collect();
         let perm = match symbolic.perm() {
             Some(p) => p.arrays().0.to_vec(),
@@ -171,6 +180,7 @@ impl TreeSolve {
         let mut len = n;
         let root = plan.tasks.len() - 1;
         plan.buffers(root, &owner, &of_col, &mut len);
+        u32::try_from(len).ok()?;
         plan.work = vec![0.0; len];
         Some(plan)
     }
