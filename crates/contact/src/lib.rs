@@ -19,6 +19,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod build;
+mod candidates;
 pub mod constraints;
 pub mod coupling;
 pub mod distributing;

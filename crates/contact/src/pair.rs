@@ -203,7 +203,7 @@ impl ContactPair {
         self.ctl.chatter_flips = flips;
     }
 
-    fn slave_nodes(&self, owner: usize) -> &[usize] {
+    pub(crate) fn slave_nodes(&self, owner: usize) -> &[usize] {
         match &self.slave {
             SlaveSide::Facets(f) => f[owner].nodes(),
             SlaveSide::Nodes(n) => std::slice::from_ref(&n[owner]),
@@ -220,9 +220,22 @@ impl ContactPair {
         }))
     }
 
+    /// The DOFs slave owner `sf` and master facet `mf` (0 for a rigid master) couple.
+    pub(crate) fn coupling_group(&self, dofs: &DofMap, sf: usize, mf: usize) -> Vec<usize> {
+        let mut g: Vec<usize> = Vec::new();
+        for n in self.coupled_nodes(sf) {
+            g.extend(dofs.node(n));
+        }
+        match &self.master {
+            MasterSide::Facets(f) => f[mf].nodes().iter().for_each(|&n| g.extend(dofs.node(n))),
+            MasterSide::Rigid { ref_node, .. } => g.extend(dofs.node(*ref_node)),
+        }
+        g
+    }
+
     /// Slave nodes coupled to point owner `owner`: its own, and for a node slave with
     /// current areas the nodes of its facets.
-    fn coupled_nodes(&self, owner: usize) -> Vec<usize> {
+    pub(crate) fn coupled_nodes(&self, owner: usize) -> Vec<usize> {
         match (&self.slave, &self.node_areas) {
             (SlaveSide::Nodes(_), Some(a)) => a.nodes_of(owner),
             _ => self.slave_nodes(owner).to_vec(),
@@ -618,17 +631,16 @@ impl Contribution for ContactPair {
     }
 
     fn connectivity(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
-        for &(sf, mf) in &self.pattern {
-            let mut g: Vec<usize> = Vec::new();
-            for n in self.coupled_nodes(sf) {
-                g.extend(dofs.node(n));
-            }
-            match &self.master {
-                MasterSide::Facets(f) => f[mf].nodes().iter().for_each(|&n| g.extend(dofs.node(n))),
-                MasterSide::Rigid { ref_node, .. } => g.extend(dofs.node(*ref_node)),
-            }
-            groups.push(g);
-        }
+        groups.extend(
+            self.pattern
+                .iter()
+                .map(|&(sf, mf)| self.coupling_group(dofs, sf, mf)),
+        );
+    }
+
+    /// The paired couples' neighbours ([`crate::candidates`]).
+    fn candidate_connectivity(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
+        self.candidate_groups(dofs, groups);
     }
 
     /// Never: even frictionless, the consistent tangent of a traction integrated over the
