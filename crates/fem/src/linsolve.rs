@@ -72,6 +72,34 @@ pub const GMRES_TOL_MIN: f64 = 1e-12;
 /// m units) fail — they rely on the corrections being accurate to 1e-6. A fixed 1e-12
 /// cost twice the GMRES iterations of 1e-6 on the 50 k DOF indenter for the same Newton
 /// history (`verification/ccx/contact/README.md`).
+///
+/// Session 6 tried an adaptive term and did not adopt it (code kept out of the tree: a gain
+/// of 2–4 % does not pay for the fragility below; patch: /work/notes/h2-forcing6.md).
+/// Scheme: Eisenstat & Walker (1996, SIAM J. Sci. Comput. 17:16, choice 2) η_k = min(0.9
+/// (r_k/r_{k−1})², η_max) for corrections whose iterate cannot be accepted, a fixed η_0 for
+/// the prediction (EW's safeguard η_k ≥ γ η_{k−1}^α cannot act below caps ≤ 0.1); the
+/// accurate η above whenever the loose correction is within 2 C_n Δu_max of its iterate
+/// (refined by GMRES on its residual, the decades credited to the same solve in [`reuse`]),
+/// and no iterate accepted by the R_n/C_n test after a loose correction. Findings: (1)
+/// GMRES's preconditioned measure hides the true residual — a correction to 1e-4 in that
+/// measure left a residual 600 times η‖r‖ on the rigid-body moment tests (`moment_steps`,
+/// `springs`: TooManyIncrements), so η must be checked on ‖−r − K δu‖_∞ (one K·v) and
+/// refined where it fails; (2) the contact tests are sensitive to loose corrections
+/// anywhere: `chatter` fails with η_max = 1e-2, `friction`'s equal iterations in mm and m
+/// with a 1e-3 prediction, `serial_and_parallel_runs_agree_bitwise` with η_max = 1e-4 and a
+/// 1e-3 prediction; η_max = 1e-3 with a 1e-4 prediction passed all fem and contact tests;
+/// (3) at that setting (HEAD 0cc968d, f64 tree solves) the 17 k deck took 97 Newton
+/// iterations (same), 1018 GMRES iterations instead of 1150, 35 factorisations instead of
+/// 34, RF3 −124.4259 N (same); the 50 k deck 116 Newton iterations (same), 1241 GMRES
+/// iterations instead of 1418, 47 factorisations instead of 39, RF3 −124.4921 N (same):
+/// with a factorisation worth 12–18 iterations, 2–4 % of the solver's work, and the run's
+/// CPU time (user + sys, one run each, load 4–7) was 95.7 s against 88.8 s. The reason:
+/// most GMRES iterations are spent on an old factor — the second correction of an
+/// increment, preconditioned with the factor of the first after the contact set moved,
+/// takes 27–38 iterations at 1e-6 where a fresh factor takes 8–10 — and that cost per
+/// decade does not fall with the tolerance (17 k deck); η_0 = 1e-3 with η_max = 1e-2
+/// (without the true-residual check) saved more (50 k: 938 iterations) but changed the
+/// increments (23 instead of 26, RF3 −124.4934 N) and failed the tests above.
 pub fn forcing_term(r: f64, q: f64) -> f64 {
     if q > 0.0 && q.is_finite() {
         (r / q).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX)
