@@ -6,20 +6,21 @@
 //! once per topology (elements, contribution connectivity, set of prescribed DOFs). The
 //! value positions of the element blocks are found once per pattern ([`BlockMap`]).
 //!
-//! Parallel assembly colours the elements greedily so that no two elements of one colour
-//! share a node (Farhat & Crivelli 1989, element-by-element colouring): the elements of a
-//! colour write disjoint residual rows and disjoint matrix entries, so they are scattered
-//! concurrently without locks or atomics.
+//! The parts: this file builds the pattern and finds entries in it; `product` is the
+//! parallel product y = A x on it ([`Pattern::mul`]); `colouring` is the element colouring
+//! and the shared slice of the race-free parallel scatter ([`colour`], [`SharedMut`]).
+
+mod colouring;
+mod product;
+
+pub use colouring::{SharedMut, colour};
+pub use product::MUL_SPLIT_FROM;
 
 use rayon::prelude::*;
 use std::ops::Range;
 
 /// Equation number of a prescribed DOF.
 pub const PRESCRIBED: usize = usize::MAX;
-
-/// Stored entries from which [`Pattern::mul`] runs in two halves (below it a
-/// `rayon::join` costs about as much as it saves; 1 ms of work at ~10 ns per entry).
-pub const MUL_SPLIT_FROM: usize = 100_000;
 
 /// Compressed-column pattern of K_ff plus the node graph used for the ordering.
 #[derive(Clone, Debug, PartialEq)]
@@ -128,75 +129,6 @@ impl Pattern {
         t
     }
 
-    /// y = A x for the values `values` on this pattern.
-    ///
-    /// From [`MUL_SPLIT_FROM`] stored entries on, the columns are cut into two halves of
-    /// equal entries, computed concurrently (`rayon::join`): the first half adds into the
-    /// rows up to its last one, the second into the rows after those and into a private
-    /// buffer for the rows both halves touch (a band, for a mesh numbered node by node),
-    /// added after the join. Each y_i is then (Σ over the first half) + (Σ over the
-    /// second), each in column order: the same bits whatever the number of threads.
-    pub fn mul(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
-        y.fill(0.0);
-        if self.nnz() < MUL_SPLIT_FROM {
-            self.mul_columns(0..self.n, values, x, y, 0, &mut []);
-            return;
-        }
-        let c = self
-            .colptr
-            .partition_point(|&p| p < self.nnz() / 2)
-            .min(self.n);
-        let last = |col: usize| self.rowidx[self.colptr[col + 1] - 1];
-        let first = |col: usize| self.rowidx[self.colptr[col]];
-        let nonempty = |col: &usize| self.colptr[*col] < self.colptr[*col + 1];
-        let split = (0..c).filter(nonempty).map(last).max().map_or(0, |r| r + 1);
-        let band = (c..self.n)
-            .filter(nonempty)
-            .map(first)
-            .min()
-            .unwrap_or(split)
-            .min(split);
-        let mut shared = vec![0.0; split - band];
-        let (lo, hi) = y.split_at_mut(split);
-        rayon::join(
-            || self.mul_columns(0..c, values, x, lo, 0, &mut []),
-            || self.mul_columns(c..self.n, values, x, hi, split, &mut shared),
-        );
-        for (yi, s) in lo[band..].iter_mut().zip(&shared) {
-            *yi += s;
-        }
-    }
-
-    /// Adds A[:, cols] x[cols] into `out` (rows from `from` on) and, for the rows below
-    /// `from`, into the end of `below` (its last entry is row from − 1).
-    fn mul_columns(
-        &self,
-        cols: Range<usize>,
-        values: &[f64],
-        x: &[f64],
-        out: &mut [f64],
-        from: usize,
-        below: &mut [f64],
-    ) {
-        let base = from - below.len();
-        for col in cols {
-            let (s, e) = (self.colptr[col], self.colptr[col + 1]);
-            let xc = x[col];
-            let rows = &self.rowidx[s..e];
-            let q = if rows.first().is_some_and(|&r| r >= from) {
-                0
-            } else {
-                rows.partition_point(|&r| r < from)
-            };
-            for (&row, &v) in rows[..q].iter().zip(&values[s..s + q]) {
-                below[row - base] += v * xc;
-            }
-            for (&row, &v) in rows[q..].iter().zip(&values[s + q..e]) {
-                out[row - from] += v * xc;
-            }
-        }
-    }
-
     /// Position of entry (row, col) in the value array, if it is in the pattern.
     pub fn find(&self, row: usize, col: usize) -> Option<usize> {
         let r = &self.rowidx[self.colptr[col]..self.colptr[col + 1]];
@@ -289,71 +221,6 @@ impl BlockMap {
     }
 }
 
-/// Greedy colouring of elements (given by their node lists) such that elements of one
-/// colour share no node. Returns the element indices grouped by colour.
-pub fn colour(num_nodes: usize, elems: &[&[usize]]) -> Vec<Vec<usize>> {
-    let mut node_elems: Vec<Vec<usize>> = vec![Vec::new(); num_nodes];
-    for (e, nodes) in elems.iter().enumerate() {
-        for &n in nodes.iter() {
-            node_elems[n].push(e);
-        }
-    }
-    let mut colour_of = vec![usize::MAX; elems.len()];
-    let mut groups: Vec<Vec<usize>> = Vec::new();
-    let mut used: Vec<usize> = Vec::new(); // used[c] == e marks colour c taken for element e
-    for (e, nodes) in elems.iter().enumerate() {
-        for &n in nodes.iter() {
-            for &o in &node_elems[n] {
-                let c = colour_of[o];
-                if c != usize::MAX {
-                    used[c] = e;
-                }
-            }
-        }
-        let c = (0..groups.len())
-            .find(|&c| used[c] != e)
-            .unwrap_or_else(|| {
-                groups.push(Vec::new());
-                used.push(usize::MAX);
-                groups.len() - 1
-            });
-        colour_of[e] = c;
-        groups[c].push(e);
-    }
-    groups
-}
-
-/// A slice shared between rayon workers that write provably disjoint entries.
-#[derive(Clone, Copy)]
-pub struct SharedMut {
-    ptr: *mut f64,
-    len: usize,
-}
-
-// SAFETY: used only within one colour, whose elements touch disjoint entries.
-unsafe impl Send for SharedMut {}
-unsafe impl Sync for SharedMut {}
-
-impl SharedMut {
-    pub fn new(s: &mut [f64]) -> Self {
-        SharedMut {
-            ptr: s.as_mut_ptr(),
-            len: s.len(),
-        }
-    }
-
-    /// Adds `v` at `i`.
-    ///
-    /// # Safety
-    /// No other thread may access index `i` concurrently.
-    #[inline]
-    pub unsafe fn add(&self, i: usize, v: f64) {
-        assert!(i < self.len);
-        // SAFETY: bounds checked above; exclusivity guaranteed by the caller.
-        unsafe { *self.ptr.add(i) += v }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -437,47 +304,5 @@ mod tests {
                 }
             }
         }
-    }
-
-    /// The split product against a row-by-row sum through the transposed positions (an
-    /// independent order) on a chain of 3000 nodes coupled in groups of 6 (≥ MUL_SPLIT_FROM
-    /// entries, unsymmetric values), and the same bits on 1 and 2 threads.
-    #[test]
-    fn split_product_matches_row_sums_on_any_thread_count() {
-        let nodes = 3000;
-        let eq: Vec<usize> = (0..3 * nodes).collect();
-        let groups: Vec<Vec<usize>> = (0..nodes - 5).map(|a| (a..a + 6).collect()).collect();
-        let p = Pattern::build(
-            &eq,
-            |n| 3 * n..3 * n + 3,
-            nodes,
-            groups.iter().map(|g| &g[..]),
-        );
-        assert!(p.nnz() >= MUL_SPLIT_FROM, "{}", p.nnz());
-        let f = |k: usize| ((k * 7919) % 1009) as f64 / 1009.0 - 0.5;
-        let values: Vec<f64> = (0..p.nnz()).map(f).collect();
-        let x: Vec<f64> = (0..p.n).map(|i| f(3 * i + 1)).collect();
-        let t = p.transpose_positions();
-        let reference: Vec<f64> = (0..p.n)
-            .map(|i| {
-                let cols = p.colptr[i]..p.colptr[i + 1];
-                cols.map(|q| values[t[q]] * x[p.rowidx[q]]).sum()
-            })
-            .collect();
-        let run = |threads| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let mut y = vec![f64::NAN; p.n];
-            pool.install(|| p.mul(&values, &x, &mut y));
-            y
-        };
-        let y = run(2);
-        let scale = reference.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for (a, b) in y.iter().zip(&reference) {
-            assert!((a - b).abs() <= 1e-13 * scale, "{a} vs {b}");
-        }
-        assert_eq!(y, run(1));
     }
 }

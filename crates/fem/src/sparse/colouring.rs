@@ -1,0 +1,70 @@
+//! Race-free parallel scatter: parallel assembly colours the elements greedily so that no
+//! two elements of one colour share a node (Farhat & Crivelli 1989, element-by-element
+//! colouring): the elements of a colour write disjoint residual rows and disjoint matrix
+//! entries, so they are scattered concurrently (through [`SharedMut`]) without locks or
+//! atomics.
+
+/// Greedy colouring of elements (given by their node lists) such that elements of one
+/// colour share no node. Returns the element indices grouped by colour.
+pub fn colour(num_nodes: usize, elems: &[&[usize]]) -> Vec<Vec<usize>> {
+    let mut node_elems: Vec<Vec<usize>> = vec![Vec::new(); num_nodes];
+    for (e, nodes) in elems.iter().enumerate() {
+        for &n in nodes.iter() {
+            node_elems[n].push(e);
+        }
+    }
+    let mut colour_of = vec![usize::MAX; elems.len()];
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut used: Vec<usize> = Vec::new(); // used[c] == e marks colour c taken for element e
+    for (e, nodes) in elems.iter().enumerate() {
+        for &n in nodes.iter() {
+            for &o in &node_elems[n] {
+                let c = colour_of[o];
+                if c != usize::MAX {
+                    used[c] = e;
+                }
+            }
+        }
+        let c = (0..groups.len())
+            .find(|&c| used[c] != e)
+            .unwrap_or_else(|| {
+                groups.push(Vec::new());
+                used.push(usize::MAX);
+                groups.len() - 1
+            });
+        colour_of[e] = c;
+        groups[c].push(e);
+    }
+    groups
+}
+
+/// A slice shared between rayon workers that write provably disjoint entries.
+#[derive(Clone, Copy)]
+pub struct SharedMut {
+    ptr: *mut f64,
+    len: usize,
+}
+
+// SAFETY: used only within one colour, whose elements touch disjoint entries.
+unsafe impl Send for SharedMut {}
+unsafe impl Sync for SharedMut {}
+
+impl SharedMut {
+    pub fn new(s: &mut [f64]) -> Self {
+        SharedMut {
+            ptr: s.as_mut_ptr(),
+            len: s.len(),
+        }
+    }
+
+    /// Adds `v` at `i`.
+    ///
+    /// # Safety
+    /// No other thread may access index `i` concurrently.
+    #[inline]
+    pub unsafe fn add(&self, i: usize, v: f64) {
+        assert!(i < self.len);
+        // SAFETY: bounds checked above; exclusivity guaranteed by the caller.
+        unsafe { *self.ptr.add(i) += v }
+    }
+}
