@@ -16,8 +16,9 @@
 //! # Ok(()) }
 //! ```
 //!
-//! Layers, from the point up: [`element`] kernels → `system` (parallel assembly over element
-//! colours, [`sparse`]) → [`linsolve`] (sparse direct) → `newton` (one increment) → `driver`
+//! Layers, from the point up: [`element`] kernels → `system` (parallel assembly over coloured
+//! patches of elements, [`sparse`]) → [`linsolve`] (sparse direct factor, GMRES for an
+//! unsymmetric tangent) → `newton` (one increment) → `driver`
 //! (steps, automatic incrementation; `loads` holds the step semantics, `moments` the
 //! application of concentrated moments on rotations a contribution parametrises).
 
