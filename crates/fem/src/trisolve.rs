@@ -47,8 +47,8 @@ mod pass;
 #[path = "trisolve/plan.rs"]
 mod plan;
 
+use crate::sparse::SharedMut;
 pub use kernel::Value;
-use pass::Shared;
 use plan::Task;
 
 /// A solve plan for one supernodal symbolic Cholesky factor.
@@ -97,7 +97,7 @@ impl TreeSolve {
         for (w, &p) in self.work.iter_mut().zip(&self.perm) {
             *w = rhs[p];
         }
-        let work = Shared(self.work.as_mut_ptr(), self.work.len());
+        let work = SharedMut::new(&mut self.work);
         let root = self.tasks.len() - 1;
         let plan = &*self;
         plan.forward(root, values, work);

@@ -38,14 +38,15 @@ pub fn colour(num_nodes: usize, elems: &[&[usize]]) -> Vec<Vec<usize>> {
     groups
 }
 
-/// A slice shared between rayon workers that write provably disjoint entries.
+/// A slice shared between rayon workers that access provably disjoint entries (the
+/// elements of one colour, the tasks of a tree-parallel triangular solve).
 #[derive(Clone, Copy)]
 pub struct SharedMut {
     ptr: *mut f64,
     len: usize,
 }
 
-// SAFETY: used only within one colour, whose elements touch disjoint entries.
+// SAFETY: workers running at the same time access disjoint entries (each user's contract).
 unsafe impl Send for SharedMut {}
 unsafe impl Sync for SharedMut {}
 
@@ -66,5 +67,28 @@ impl SharedMut {
         assert!(i < self.len);
         // SAFETY: bounds checked above; exclusivity guaranteed by the caller.
         unsafe { *self.ptr.add(i) += v }
+    }
+
+    /// The value at `i`.
+    ///
+    /// # Safety
+    /// No other thread may write index `i` concurrently.
+    #[inline]
+    pub unsafe fn get(&self, i: usize) -> f64 {
+        assert!(i < self.len);
+        // SAFETY: bounds checked above; no concurrent writer (caller).
+        unsafe { *self.ptr.add(i) }
+    }
+
+    /// Entries `start..start + len` as a slice.
+    ///
+    /// # Safety
+    /// No other thread may access these entries while the slice lives.
+    #[inline]
+    #[allow(clippy::mut_from_ref)]
+    pub unsafe fn slice<'a>(&self, start: usize, len: usize) -> &'a mut [f64] {
+        assert!(start + len <= self.len);
+        // SAFETY: bounds checked above; exclusivity guaranteed by the caller.
+        unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), len) }
     }
 }

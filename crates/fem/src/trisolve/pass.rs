@@ -9,9 +9,10 @@
 //!   ancestors, which are final, and writes only its own columns.
 
 use super::{TreeSolve, Value, kernel};
+use crate::sparse::SharedMut;
 
 impl TreeSolve {
-    pub(super) fn forward<V: Value>(&self, t: usize, l: &[V], work: Shared) {
+    pub(super) fn forward<V: Value>(&self, t: usize, l: &[V], work: SharedMut) {
         let task = &self.tasks[t];
         // SAFETY: task t's buffer is its own until its parent reads it after the join.
         unsafe { work.slice(task.buf, task.add_to.len()) }.fill(0.0);
@@ -44,7 +45,7 @@ impl TreeSolve {
         }
     }
 
-    pub(super) fn backward<V: Value>(&self, t: usize, l: &[V], work: Shared) {
+    pub(super) fn backward<V: Value>(&self, t: usize, l: &[V], work: SharedMut) {
         let task = &self.tasks[t];
         let mut z = vec![0.0; self.max_rows];
         for &s in task.own.iter().rev() {
@@ -64,44 +65,5 @@ impl TreeSolve {
         if let Some([a, b]) = task.children {
             rayon::join(|| self.backward(a, l, work), || self.backward(b, l, work));
         }
-    }
-}
-
-/// The work vector shared by the tasks, which write disjoint entries (see the
-/// documentation of `plan`).
-#[derive(Clone, Copy)]
-pub(super) struct Shared(pub(super) *mut f64, pub(super) usize);
-
-// SAFETY: tasks running at the same time access disjoint entries (documentation of `plan`).
-unsafe impl Send for Shared {}
-unsafe impl Sync for Shared {}
-
-impl Shared {
-    /// # Safety
-    /// No other thread may write entry i concurrently.
-    #[inline(always)]
-    unsafe fn get(self, i: usize) -> f64 {
-        assert!(i < self.1);
-        // SAFETY: in bounds; no concurrent writer (caller).
-        unsafe { *self.0.add(i) }
-    }
-
-    /// # Safety
-    /// No other thread may access entry i concurrently.
-    #[inline(always)]
-    unsafe fn add(self, i: usize, v: f64) {
-        assert!(i < self.1);
-        // SAFETY: in bounds; exclusive (caller).
-        unsafe { *self.0.add(i) += v }
-    }
-
-    /// # Safety
-    /// No other thread may access entries start..start + len while the slice lives.
-    #[inline(always)]
-    #[allow(clippy::mut_from_ref)]
-    unsafe fn slice<'a>(self, start: usize, len: usize) -> &'a mut [f64] {
-        assert!(start + len <= self.1);
-        // SAFETY: in bounds; exclusive (caller).
-        unsafe { std::slice::from_raw_parts_mut(self.0.add(start), len) }
     }
 }
