@@ -16,18 +16,9 @@ fn cube(extrapolation: Extrapolation) -> Model {
     let law = hyperfoam(0.02, 5.0, 0.3);
     let mut m = block([1, 1, 1], [1.0; 3], ElementKind::Hex8);
     with_material(&mut m, law, None);
-    let on = |m: &Model, d: usize, v: f64| -> Vec<usize> {
-        (0..m.nodes.len())
-            .filter(|&n| (m.nodes[n][d] - v).abs() < 1e-9)
-            .collect()
-    };
-    let bcs = vec![
-        bc(on(&m, 0, 0.0), 1, 1, 0.0),
-        bc(on(&m, 1, 0.0), 2, 2, 0.0),
-        bc(on(&m, 2, 0.0), 3, 3, 0.0),
-        bc(on(&m, 2, 1.0), 3, 3, -0.5),
-    ];
-    m.node_sets.insert("TOPZ".into(), on(&m, 2, 1.0));
+    let mut bcs = symmetry(&m);
+    bcs.push(bc(on_plane(&m, 2, 1.0), 3, 3, -0.5));
+    m.node_sets.insert("TOPZ".into(), on_plane(&m, 2, 1.0));
     let mut s = step(true, 0.1, bcs);
     s.static_params.direct = true;
     s.extrapolation = extrapolation;

@@ -12,20 +12,6 @@ use seatlab_fem::{
 use seatlab_materials::{Law, homogeneous};
 use seatlab_model::{Amplitude, CLoad, DLoad, ElementKind, FaceRef, MaterialLaw, Model, Op};
 
-fn on(m: &Model, d: usize, v: f64) -> Vec<usize> {
-    (0..m.nodes.len())
-        .filter(|&n| (m.nodes[n][d] - v).abs() < 1e-9)
-        .collect()
-}
-
-fn symmetry(m: &Model) -> Vec<seatlab_model::Boundary> {
-    vec![
-        bc(on(m, 0, 0.0), 1, 1, 0.0),
-        bc(on(m, 1, 0.0), 2, 2, 0.0),
-        bc(on(m, 2, 0.0), 3, 3, 0.0),
-    ]
-}
-
 /// Element faces whose nodes all lie on z = `z`.
 fn faces_on_z(m: &Model, z: f64) -> Vec<FaceRef> {
     let mut out = Vec::new();
@@ -66,12 +52,12 @@ fn gravity_column_matches_closed_form() {
         let mut rec = Recorder::default();
         solve(&m, &SolverParams::default(), &mut rec).unwrap();
         let fr = rec.frames.last().unwrap();
-        let base: f64 = on(&m, 2, 0.0).iter().map(|&n| fr.rf[3 * n + 2]).sum();
+        let base: f64 = on_plane(&m, 2, 0.0).iter().map(|&n| fr.rf[3 * n + 2]).sum();
         assert!(
             (base - rho * g * h).abs() < 1e-9 * rho * g * h,
             "{kind:?}: base reaction {base}"
         );
-        let top = on(&m, 2, h);
+        let top = on_plane(&m, 2, h);
         let exact = -rho * g * h * h / (2.0 * e);
         for n in top {
             assert!(
@@ -123,7 +109,7 @@ fn follower_pressure_gives_uniaxial_cauchy_stress() {
         };
         let info = solve(&m, &params, &mut rec).unwrap();
         let fr = rec.frames.last().unwrap();
-        for n in on(&m, 2, 1.0) {
+        for n in on_plane(&m, 2, 1.0) {
             assert!(
                 (fr.u[3 * n + 2] - (lam - 1.0)).abs() < 1e-4,
                 "{kind:?}: u3 {} vs {}",
@@ -164,7 +150,7 @@ fn tabular_amplitude_drives_prescribed_displacement() {
         },
     );
     let mut bcs = symmetry(&m);
-    let mut top = bc(on(&m, 2, 1.0), 3, 3, -0.4);
+    let mut top = bc(on_plane(&m, 2, 1.0), 3, 3, -0.4);
     top.amplitude = Some("A".into());
     bcs.push(top);
     let mut s = step(true, 0.25, bcs);
@@ -175,7 +161,7 @@ fn tabular_amplitude_drives_prescribed_displacement() {
     let a = |t: f64| if t <= 0.5 { 2.0 * t } else { 1.0 - (t - 0.5) };
     assert_eq!(rec.frames.len(), 4);
     for fr in &rec.frames {
-        let n = on(&m, 2, 1.0)[0];
+        let n = on_plane(&m, 2, 1.0)[0];
         assert!(
             (fr.u[3 * n + 2] + 0.4 * a(fr.step_time)).abs() < 1e-12,
             "t = {}",
@@ -192,7 +178,7 @@ fn op_new_releases_a_boundary_condition() {
     let mut m = block([1, 1, 1], [1.0; 3], ElementKind::Hex8);
     with_material(&mut m, MaterialLaw::NeoHooke { c10: 0.5, d1: 0.5 }, None);
     let mut b1 = symmetry(&m);
-    b1.push(bc(on(&m, 2, 1.0), 3, 3, -0.3));
+    b1.push(bc(on_plane(&m, 2, 1.0), 3, 3, -0.3));
     let mut b2 = symmetry(&m);
     for b in &mut b2 {
         b.op = Op::New;
@@ -200,7 +186,7 @@ fn op_new_releases_a_boundary_condition() {
     m.steps = vec![step(true, 0.5, b1), step(true, 0.5, b2)];
     let mut rec = Recorder::default();
     solve(&m, &SolverParams::default(), &mut rec).unwrap();
-    let n = on(&m, 2, 1.0)[0];
+    let n = on_plane(&m, 2, 1.0)[0];
     let f1 = rec.frames.iter().rfind(|f| f.step == 0).unwrap();
     assert!((f1.u[3 * n + 2] + 0.3).abs() < 1e-12 && f1.rf[3 * n + 2] < 0.0);
     let f2 = rec.frames.last().unwrap();
@@ -319,9 +305,9 @@ fn moment_on_a_six_dof_reference_node() {
 fn serial_and_parallel_runs_agree_bitwise() {
     let mut m = block([3, 3, 2], [1.0, 1.0, 0.5], ElementKind::Hex8FBar);
     with_material(&mut m, hyperfoam(0.05, 6.0, 0.2), None);
-    let mut bcs = vec![bc(on(&m, 2, 0.0), 1, 3, 0.0)];
-    bcs.push(bc(on(&m, 2, 0.5), 3, 3, -0.2));
-    bcs.push(bc(on(&m, 2, 0.5), 1, 1, 0.05));
+    let mut bcs = vec![bc(on_plane(&m, 2, 0.0), 1, 3, 0.0)];
+    bcs.push(bc(on_plane(&m, 2, 0.5), 3, 3, -0.2));
+    bcs.push(bc(on_plane(&m, 2, 0.5), 1, 1, 0.05));
     m.steps.push(step(true, 0.5, bcs));
     let run = |threads| {
         let mut rec = Recorder::default();

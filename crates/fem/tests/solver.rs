@@ -15,18 +15,9 @@ use seatlab_model::{CLoad, ElementKind, MaterialLaw, Model, Op};
 fn cube(kind: ElementKind, law: MaterialLaw, uz: f64, initial: f64) -> Model {
     let mut m = block([1, 1, 1], [1.0; 3], kind);
     with_material(&mut m, law, None);
-    let on = |m: &Model, d: usize, v: f64| -> Vec<usize> {
-        (0..m.nodes.len())
-            .filter(|&n| (m.nodes[n][d] - v).abs() < 1e-9)
-            .collect()
-    };
-    let bcs = vec![
-        bc(on(&m, 0, 0.0), 1, 1, 0.0),
-        bc(on(&m, 1, 0.0), 2, 2, 0.0),
-        bc(on(&m, 2, 0.0), 3, 3, 0.0),
-        bc(on(&m, 2, 1.0), 3, 3, uz),
-    ];
-    m.node_sets.insert("TOPZ".into(), on(&m, 2, 1.0));
+    let mut bcs = symmetry(&m);
+    bcs.push(bc(on_plane(&m, 2, 1.0), 3, 3, uz));
+    m.node_sets.insert("TOPZ".into(), on_plane(&m, 2, 1.0));
     m.steps.push(step(true, initial, bcs));
     m
 }
@@ -297,17 +288,8 @@ fn inversion_cuts_back_then_fails_with_element_and_frames() {
 fn load_then_unload_over_two_steps() {
     let mut m = block([1, 1, 1], [1.0; 3], ElementKind::Hex8);
     with_material(&mut m, MaterialLaw::NeoHooke { c10: 1.0, d1: 0.5 }, None);
-    let on = |m: &Model, d: usize, v: f64| -> Vec<usize> {
-        (0..m.nodes.len())
-            .filter(|&n| (m.nodes[n][d] - v).abs() < 1e-9)
-            .collect()
-    };
-    let bcs = vec![
-        bc(on(&m, 0, 0.0), 1, 1, 0.0),
-        bc(on(&m, 1, 0.0), 2, 2, 0.0),
-        bc(on(&m, 2, 0.0), 3, 3, 0.0),
-    ];
-    let top = on(&m, 2, 1.0);
+    let bcs = symmetry(&m);
+    let top = on_plane(&m, 2, 1.0);
     let mut s1 = step(true, 0.25, bcs);
     s1.cloads.push(CLoad {
         nodes: top.clone(),
@@ -338,7 +320,7 @@ fn load_then_unload_over_two_steps() {
         end2.u.iter().fold(0.0f64, |a, v| a.max(v.abs()))
     );
     // Reaction on the bottom balances the applied load in step 1.
-    let bottom = on(&m, 2, 0.0);
+    let bottom = on_plane(&m, 2, 0.0);
     let rb: f64 = bottom.iter().map(|&n| end1.rf[3 * n + 2]).sum();
     assert!((rb + 1.0).abs() < 1e-6, "bottom reaction {rb}");
 }

@@ -43,6 +43,22 @@ pub fn bc(nodes: Vec<usize>, first: u8, last: u8, value: f64) -> Boundary {
     }
 }
 
+/// The nodes with coordinate `d` equal to `v` (to 1e-9).
+pub fn on_plane(m: &Model, d: usize, v: f64) -> Vec<usize> {
+    (0..m.nodes.len())
+        .filter(|&n| (m.nodes[n][d] - v).abs() < 1e-9)
+        .collect()
+}
+
+/// Symmetry conditions u_x = 0 on x = 0, u_y = 0 on y = 0, u_z = 0 on z = 0.
+pub fn symmetry(m: &Model) -> Vec<Boundary> {
+    vec![
+        bc(on_plane(m, 0, 0.0), 1, 1, 0.0),
+        bc(on_plane(m, 1, 0.0), 2, 2, 0.0),
+        bc(on_plane(m, 2, 0.0), 3, 3, 0.0),
+    ]
+}
+
 pub fn step(nlgeom: bool, initial: f64, boundaries: Vec<Boundary>) -> Step {
     Step {
         name: "S".into(),
