@@ -1,23 +1,35 @@
-//! Candidate couplings of a contact pair: the (slave owner, master facet) couples within a
-//! margin of [`CANDIDATE_RINGS`] rings of slave neighbours around those paired so far, so
-//! that the sparsity pattern (and its symbolic factorisation) survives a contact front that
-//! advances by up to that many rings before it has to be rebuilt
-//! ([`seatlab_fem::Contribution::candidate_connectivity`]). Declaring every possible coupling
-//! instead keeps one pattern for the whole step but fills the factor with couplings that
-//! never come (session 5: analyses 24 → 1, yet slower).
+//! Candidate couplings of a contact pair, declared to the sparsity pattern ahead of contact
+//! ([`seatlab_fem::Contribution::candidate_connectivity`]) so that the pattern (and its
+//! symbolic factorisation) survives the contact front's advance:
+//! - rigid master: every slave owner. Its block couples the owner's nodes to the reference
+//!   node whichever facet it touches, so the whole surface costs the reference node's rows
+//!   in L only (the ordering numbers so dense a node last: `seatlab_fem`'s
+//!   `cholesky::nested_dissection`): one pattern for the step. On the 50 k indenter deck
+//!   symbolic analyses 17 → 1, factor memory down, wall 44.2 → 39.7 s (session 8). Without
+//!   the ordering's rule METIS eliminated the hub early and the extra fill cost more than the
+//!   analyses saved (session 5).
+//! - facet master: the couples (slave owner, master facet) within [`CANDIDATE_RINGS`] rings
+//!   of slave neighbours around those paired so far; every possible couple would fill the
+//!   factor with couplings between foam nodes that never come.
 
-use crate::pair::{ContactPair, SlaveSide};
+use crate::pair::{ContactPair, MasterSide};
 use seatlab_fem::DofMap;
 use std::collections::{BTreeSet, HashMap};
 
-/// Rings of neighbouring slave owners declared around the paired ones. On the 50 k
-/// indenter deck: 24 symbolic analyses with none, 22 with one ring, 17 with two (ind32:
-/// 22, 17, 11; three rings 8), the same increments, iterations and force.
+/// Rings of neighbouring slave owners declared around the paired ones (facet masters). On
+/// the 50 k indenter deck before rigid masters declared every owner: 24 symbolic analyses
+/// with none, 22 with one ring, 17 with two (ind32: 22, 17, 11; three rings 8), the same
+/// increments, iterations and force.
 pub(crate) const CANDIDATE_RINGS: usize = 2;
 
 impl ContactPair {
-    /// The DOF groups of the candidate couples (see the module documentation).
+    /// The DOF groups of the candidate couples (see the module documentation); a rigid
+    /// master's block does not depend on the facet, so every owner is declared with facet 0.
     pub(crate) fn candidate_groups(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
+        if let MasterSide::Rigid { .. } = self.master {
+            groups.extend((0..self.owners()).map(|o| self.coupling_group(dofs, o, 0)));
+            return;
+        }
         let found = rings(&self.pattern, &self.owner_neighbours(), CANDIDATE_RINGS);
         groups.extend(
             found
@@ -30,16 +42,12 @@ impl ContactPair {
     /// slave's area ring) or shares a node with (facet slaves).
     fn owner_neighbours(&self) -> Vec<Vec<usize>> {
         let mut of_node: HashMap<usize, Vec<usize>> = HashMap::new();
-        let owners = match &self.slave {
-            SlaveSide::Facets(f) => f.len(),
-            SlaveSide::Nodes(n) => n.len(),
-        };
-        for o in 0..owners {
+        for o in 0..self.owners() {
             for &n in self.slave_nodes(o) {
                 of_node.entry(n).or_default().push(o);
             }
         }
-        (0..owners)
+        (0..self.owners())
             .map(|o| {
                 let mut v: Vec<usize> = self
                     .coupled_nodes(o)

@@ -264,37 +264,21 @@ pub fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
 
 /// METIS nested dissection of the node graph, expanded to equations: returns the
 /// equation permutation `fwd` (new → old) and its inverse.
+///
+/// Dense vertices — more than max(16, 10√n) neighbours, AMD's rule (Amestoy, Davis & Duff
+/// 2004, §3) — such as a rigid body's reference node coupled to a whole contact surface,
+/// are taken out of the graph METIS orders and numbered last: eliminated first they would
+/// fill their neighbours into a clique, numbered last they add only their own rows to L,
+/// and the order of the rest no longer depends on which of their couplings are declared.
 pub fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String> {
     let nv = p.node_eqs.len();
-    let mut order: Vec<usize> = (0..nv).collect();
-    if nv > 1 && !p.node_adjncy.is_empty() {
-        let mut nvtxs = nv as metis_sys::idx_t;
-        let xadj: Vec<metis_sys::idx_t> = p.node_xadj.iter().map(|&v| v as _).collect();
-        let mut adjncy: Vec<metis_sys::idx_t> = p.node_adjncy.iter().map(|&v| v as _).collect();
-        let mut xadj = xadj;
-        let mut perm = vec![0 as metis_sys::idx_t; nv];
-        let mut iperm = vec![0 as metis_sys::idx_t; nv];
-        let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
-        // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
-        // xadj[nv], perm/iperm nv, options METIS_NOPTIONS); null vwgt means unit weights.
-        let status = unsafe {
-            metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
-            metis_sys::METIS_NodeND(
-                &mut nvtxs,
-                xadj.as_mut_ptr(),
-                adjncy.as_mut_ptr(),
-                std::ptr::null_mut(),
-                options.as_mut_ptr(),
-                perm.as_mut_ptr(),
-                iperm.as_mut_ptr(),
-            )
-        };
-        if status != metis_sys::rstatus_et_METIS_OK {
-            return Err(format!("METIS_NodeND failed with status {status}"));
-        }
-        // METIS: row i of the permuted matrix is row perm[i] of the original.
-        order = perm.iter().map(|&v| v as usize).collect();
-    }
+    let dense_from = 16.max((10.0 * (nv as f64).sqrt()) as usize);
+    let dense: Vec<bool> = (0..nv)
+        .map(|v| p.node_xadj[v + 1] - p.node_xadj[v] > dense_from)
+        .collect();
+    let kept: Vec<usize> = (0..nv).filter(|&v| !dense[v]).collect();
+    let mut order = metis_order(p, &kept, &dense)?;
+    order.extend((0..nv).filter(|&v| dense[v]));
     let mut fwd = Vec::with_capacity(p.n);
     for v in order {
         fwd.extend(p.node_eqs[v].clone());
@@ -304,4 +288,51 @@ pub fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String
         inv[old] = new;
     }
     Ok((fwd, inv))
+}
+
+/// METIS_NodeND order of the vertices `kept` of the node graph (the subgraph without the
+/// `dense` ones), as original vertex numbers.
+fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>, String> {
+    let mut local = vec![usize::MAX; dense.len()];
+    for (i, &v) in kept.iter().enumerate() {
+        local[v] = i;
+    }
+    let mut xadj: Vec<metis_sys::idx_t> = vec![0];
+    let mut adjncy: Vec<metis_sys::idx_t> = Vec::new();
+    for &v in kept {
+        let nbrs = &p.node_adjncy[p.node_xadj[v]..p.node_xadj[v + 1]];
+        adjncy.extend(
+            nbrs.iter()
+                .filter(|&&w| !dense[w])
+                .map(|&w: &usize| local[w] as metis_sys::idx_t),
+        );
+        xadj.push(adjncy.len() as _);
+    }
+    let nv = kept.len();
+    if nv <= 1 || adjncy.is_empty() {
+        return Ok(kept.to_vec());
+    }
+    let mut nvtxs = nv as metis_sys::idx_t;
+    let mut perm = vec![0 as metis_sys::idx_t; nv];
+    let mut iperm = vec![0 as metis_sys::idx_t; nv];
+    let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
+    // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
+    // xadj[nv], perm/iperm nv, options METIS_NOPTIONS); null vwgt means unit weights.
+    let status = unsafe {
+        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
+        metis_sys::METIS_NodeND(
+            &mut nvtxs,
+            xadj.as_mut_ptr(),
+            adjncy.as_mut_ptr(),
+            std::ptr::null_mut(),
+            options.as_mut_ptr(),
+            perm.as_mut_ptr(),
+            iperm.as_mut_ptr(),
+        )
+    };
+    if status != metis_sys::rstatus_et_METIS_OK {
+        return Err(format!("METIS_NodeND failed with status {status}"));
+    }
+    // METIS: row i of the permuted matrix is row perm[i] of the original.
+    Ok(perm.iter().map(|&v| kept[v as usize]).collect())
 }

@@ -17,6 +17,14 @@ fn box_distance(b: &([f64; 3], [f64; 3]), p: &[f64; 3]) -> f64 {
 }
 
 impl ContactPair {
+    /// Number of slave point owners (facets, or nodes of a node slave).
+    pub(crate) fn owners(&self) -> usize {
+        match &self.slave {
+            SlaveSide::Facets(f) => f.len(),
+            SlaveSide::Nodes(n) => n.len(),
+        }
+    }
+
     pub(crate) fn slave_nodes(&self, owner: usize) -> &[usize] {
         match &self.slave {
             SlaveSide::Facets(f) => f[owner].nodes(),
