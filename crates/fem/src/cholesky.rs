@@ -1,8 +1,9 @@
 //! The symmetric factorisations of [`super::DirectSolver`]: METIS nested dissection
-//! (`METIS_NodeND`, Karypis & Kumar 1998) on the *node* graph, expanded to the free
-//! equations of each node and handed to faer as a custom permutation (measured 4–6× faster
-//! than AMD at 150 k DOFs: `shared/reference/sparse-solvers.md`); faer's supernodal
-//! symbolic analysis (low-level `faer::sparse::linalg::cholesky` API) once per pattern,
+//! (`METIS_NodeND`, Karypis & Kumar 1998) on the *node* graph, weighted by the equations
+//! of each node, expanded to the free equations of each node and handed to faer as a
+//! custom permutation (measured 4–6× faster than AMD at 150 k DOFs:
+//! `shared/reference/sparse-solvers.md`); faer's supernodal symbolic analysis
+//! (low-level `faer::sparse::linalg::cholesky` API, relaxed supernodes: [`RELAX`]) once per pattern,
 //! and the numeric LLᵀ refactorised into the same buffers by [`trisolve::TreeFactor`]
 //! (tree-parallel over the nested-dissection subtrees, in faer's layout; faer's own
 //! numeric LLᵀ for a simplicial structure); on a non-positive pivot faer's intranodal
@@ -27,6 +28,7 @@ pub mod trisolve;
 use crate::sparse::Pattern;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::SymbolicSupernodalParams;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, IntranodeLbltRef, LltRef, SymbolicCholesky, SymmetricOrdering,
     factorize_symbolic_cholesky,
@@ -81,7 +83,7 @@ impl Symmetric {
             symbolic_ref(pattern),
             Side::Lower,
             SymmetricOrdering::Custom(perm),
-            CholeskySymbolicParams::default(),
+            symbolic_params(),
         )
         .map_err(|e| format!("symbolic Cholesky: {e:?}"))?;
         let req = StackReq::any_of(&[
@@ -258,6 +260,30 @@ fn faer_llt<T: faer::traits::RealField>(
         .is_ok()
 }
 
+/// faer's supernode relaxation (amalgamation) rule: two supernodes of n columns together
+/// are merged if the merged block has a fraction of explicit zeros below the bound of the
+/// first entry (n ≤ n_max, bound) that admits n. faer's default is
+/// [(4, 1.0), (16, 0.8), (48, 0.1), (∞, 0.05)]; the last two are tightened here to 0.05 and
+/// 0.02: every zero stored is read by both triangular solves of each GMRES iteration (the
+/// solves are bandwidth bound), and in the wide supernodes of the top separators (> 16
+/// columns) amalgamation saves little kernel overhead. Measured on the 50 k DOF indenter's
+/// pattern (46 516 equations, `gen_decks.py 33.1 57 4`, weighted METIS order): the lower
+/// trapezoids of the supernodes (the entries a solve reads) 20.658 M → 20.547 M entries
+/// (exact nnz(L), simplicial: 20.501 M), factorisation flops Σ (column length)² 1.4658e10 →
+/// 1.4575e10, supernodes 4173 → 4312; no amalgamation at all (fundamental supernodes,
+/// 5214): 20.501 M entries but a slower numeric factorisation (1 thread, load 3.4, median
+/// of 7: 325 ms against 302 ms).
+pub const RELAX: &[(usize, f64)] = &[(4, 1.0), (16, 0.8), (48, 0.05), (usize::MAX, 0.02)];
+
+/// The parameters of every symbolic analysis here: faer's (AMD control and the
+/// supernodal/simplicial choice) with the relaxation [`RELAX`].
+pub fn symbolic_params() -> CholeskySymbolicParams<'static> {
+    CholeskySymbolicParams {
+        supernodal_params: SymbolicSupernodalParams { relax: Some(RELAX) },
+        ..Default::default()
+    }
+}
+
 pub fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
     SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.colptr, None, &p.rowidx)
 }
@@ -291,7 +317,20 @@ pub fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String
 }
 
 /// METIS_NodeND order of the vertices `kept` of the node graph (the subgraph without the
-/// `dense` ones), as original vertex numbers.
+/// `dense` ones), as original vertex numbers. Each vertex weighs its number of equations
+/// (1–3: a node with prescribed DOFs is a smaller part of a separator), so METIS balances
+/// and minimises separators in equations, the unknowns of the factor. Measured on the 50 k
+/// DOF indenter's pattern (46 516 equations on 16 819 nodes: 12 996 with 3 equations, 3705
+/// with 2, 118 with 1): exact nnz(L) 20.619 M → 20.501 M (−0.6 %), flops 1.4715e10 →
+/// 1.4555e10 (−1.1 %), ordering 0.23 → 0.17 s. The other METIS options were tried on the
+/// same pattern (unweighted; exact nnz(L) in M): NSEPS 2/4/8 20.60/20.54/20.58 (ordering
+/// 0.40/0.57/1.04 s), UFACTOR 1/30/100/400 20.59/20.59/20.57/20.70, CCORDER 20.60, CTYPE
+/// RM 20.56; NITER 30, COMPRESS 0, NO2HOP, RTYPE SEP1SIDED, IPTYPE EDGE no change. With
+/// faer's default relaxation, entries of the supernodes' lower trapezoids (in M): seeds
+/// 0–23 20.69–20.79 (the default seed 20.79); weighted 20.66, weighted with seeds 0–11
+/// 20.65–20.70, NSEPS 2/4 20.71/20.68, UFACTOR 30/100 20.71/20.71, CTYPE RM 20.655,
+/// CCORDER 20.66. At ≈ 0.3 s per extra ordering and ≈ 0.28 s of the run per 1 % of the
+/// factor, no option and no best-of-several order pays for itself.
 fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>, String> {
     let mut local = vec![usize::MAX; dense.len()];
     for (i, &v) in kept.iter().enumerate() {
@@ -299,7 +338,9 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     }
     let mut xadj: Vec<metis_sys::idx_t> = vec![0];
     let mut adjncy: Vec<metis_sys::idx_t> = Vec::new();
+    let mut vwgt: Vec<metis_sys::idx_t> = Vec::with_capacity(kept.len());
     for &v in kept {
+        vwgt.push(p.node_eqs[v].len() as _);
         let nbrs = &p.node_adjncy[p.node_xadj[v]..p.node_xadj[v + 1]];
         adjncy.extend(
             nbrs.iter()
@@ -317,14 +358,14 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     let mut iperm = vec![0 as metis_sys::idx_t; nv];
     let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
     // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
-    // xadj[nv], perm/iperm nv, options METIS_NOPTIONS); null vwgt means unit weights.
+    // xadj[nv], perm/iperm/vwgt nv, options METIS_NOPTIONS).
     let status = unsafe {
         metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
         metis_sys::METIS_NodeND(
             &mut nvtxs,
             xadj.as_mut_ptr(),
             adjncy.as_mut_ptr(),
-            std::ptr::null_mut(),
+            vwgt.as_mut_ptr(),
             options.as_mut_ptr(),
             perm.as_mut_ptr(),
             iperm.as_mut_ptr(),

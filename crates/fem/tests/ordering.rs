@@ -1,9 +1,15 @@
 //! The fill-reducing order of the symmetric factorisations (`cholesky::nested_dissection`)
-//! with a dense vertex: a hub node coupled to the whole top face of a hex block, as a rigid
-//! body's reference node is coupled to the contact surface it presses. AMD's rule (Amestoy,
-//! Davis & Duff 2004) takes vertices of more than max(16, 10√n) neighbours out of the graph
-//! and numbers them last; eliminated last, the hub adds at most its own rows to the factor,
-//! however many of its couplings are declared.
+//! and the supernodal structure built on it:
+//! - a dense vertex: a hub node coupled to the whole top face of a hex block, as a rigid
+//!   body's reference node is coupled to the contact surface it presses. AMD's rule
+//!   (Amestoy, Davis & Duff 2004) takes vertices of more than max(16, 10√n) neighbours out
+//!   of the graph and numbers them last; eliminated last, the hub adds at most its own rows
+//!   to the factor, however many of its couplings are declared;
+//! - METIS's vertex weights (the equations of each node) against METIS's unweighted order,
+//!   by the exact nnz(L) of faer's simplicial analysis;
+//! - the supernode relaxation (`cholesky::RELAX`): the explicit zeros of every supernode,
+//!   counted against the exact column counts of the simplicial analysis, within the bound
+//!   the rule sets for its width.
 
 use seatlab_fem::sparse;
 use sparse::{PRESCRIBED, Pattern};
@@ -11,13 +17,15 @@ use sparse::{PRESCRIBED, Pattern};
 #[allow(dead_code)] // the test uses the ordering and the symbolic analysis only
 #[path = "../src/cholesky.rs"]
 mod cholesky;
+mod trisolve_mesh;
 
 use cholesky::{nested_dissection, symbolic_ref};
 use faer::Side;
 use faer::perm::PermRef;
 use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::SymbolicSupernodalParams;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering, factorize_symbolic_cholesky,
 };
 
 /// An nx × ny × nz block of 8-node hexes (3 equations per node, the face k = 0
@@ -61,16 +69,16 @@ fn block_with_hub(nx: usize, ny: usize, nz: usize, hub_to: impl Fn(usize) -> boo
     )
 }
 
-/// Entries of L (exact: simplicial, no supernode padding) of `p` in the order `fwd`.
-fn factor_entries(p: &Pattern, fwd: &[usize]) -> usize {
+/// faer's symbolic Cholesky of `p` in the order `fwd` with `params`.
+fn symbolic(
+    p: &Pattern,
+    fwd: &[usize],
+    params: CholeskySymbolicParams<'_>,
+) -> faer::sparse::linalg::cholesky::SymbolicCholesky<usize> {
     let mut inv = vec![0; p.n];
     for (new, &old) in fwd.iter().enumerate() {
         inv[old] = new;
     }
-    let params = CholeskySymbolicParams {
-        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
-        ..Default::default()
-    };
     let perm = PermRef::new_checked(fwd, &inv, p.n);
     factorize_symbolic_cholesky(
         symbolic_ref(p),
@@ -79,7 +87,46 @@ fn factor_entries(p: &Pattern, fwd: &[usize]) -> usize {
         params,
     )
     .expect("symbolic Cholesky")
-    .len_val()
+}
+
+/// The exact column counts of L (simplicial: no supernode padding) of `p` in the order
+/// `fwd`, in factor order.
+fn column_counts(p: &Pattern, fwd: &[usize]) -> Vec<usize> {
+    let params = CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+        ..Default::default()
+    };
+    match symbolic(p, fwd, params).raw() {
+        SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr().windows(2).map(|w| w[1] - w[0]).collect(),
+        SymbolicCholeskyRaw::Supernodal(_) => panic!("simplicial forced"),
+    }
+}
+
+/// Entries of L (exact: simplicial, no supernode padding) of `p` in the order `fwd`.
+fn factor_entries(p: &Pattern, fwd: &[usize]) -> usize {
+    column_counts(p, fwd).iter().sum()
+}
+
+/// The supernodes of faer's supernodal structure with the relaxation `relax`: first
+/// column, columns w and off-diagonal pattern rows r of each.
+fn supernodes(p: &Pattern, fwd: &[usize], relax: &[(usize, f64)]) -> Vec<(usize, usize, usize)> {
+    let params = CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+        supernodal_params: SymbolicSupernodalParams { relax: Some(relax) },
+        ..Default::default()
+    };
+    match symbolic(p, fwd, params).raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => {
+            let rows = s.col_ptr_for_row_idx();
+            (0..s.n_supernodes())
+                .map(|k| {
+                    let b = s.supernode_begin()[k];
+                    (b, s.supernode_end()[k] - b, rows[k + 1] - rows[k])
+                })
+                .collect()
+        }
+        SymbolicCholeskyRaw::Simplicial(_) => panic!("supernodal forced"),
+    }
 }
 
 /// 20 × 20 × 2 hexes: 1324 vertices, so a vertex is dense above 363 neighbours; the hub
@@ -113,4 +160,172 @@ fn a_dense_hub_is_numbered_last_and_adds_only_its_rows() {
     let most = block_with_hub(nx, ny, nz, |f| f % 11 != 0);
     let (fwd_most, _) = nested_dissection(&most).expect("ordering");
     assert_eq!(fwd_most, fwd);
+}
+
+/// METIS_NodeND's unweighted order of `p`'s node graph (no dense vertices in the tests
+/// below), expanded to equations: the order before the vertex weights.
+fn unweighted_order(p: &Pattern) -> Vec<usize> {
+    let nv = p.node_eqs.len();
+    let mut xadj: Vec<metis_sys::idx_t> = p.node_xadj.iter().map(|&x| x as _).collect();
+    let mut adjncy: Vec<metis_sys::idx_t> = p.node_adjncy.iter().map(|&x| x as _).collect();
+    let mut nvtxs = nv as metis_sys::idx_t;
+    let (mut perm, mut iperm) = (vec![0; nv], vec![0; nv]);
+    let mut options = [0; metis_sys::METIS_NOPTIONS as usize];
+    // SAFETY: the arrays have the sizes METIS_NodeND documents; null vwgt: unit weights.
+    let status = unsafe {
+        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
+        metis_sys::METIS_NodeND(
+            &mut nvtxs,
+            xadj.as_mut_ptr(),
+            adjncy.as_mut_ptr(),
+            std::ptr::null_mut(),
+            options.as_mut_ptr(),
+            perm.as_mut_ptr(),
+            iperm.as_mut_ptr(),
+        )
+    };
+    assert_eq!(status, metis_sys::rstatus_et_METIS_OK);
+    perm.iter()
+        .flat_map(|&v| p.node_eqs[v as usize].clone())
+        .collect()
+}
+
+/// An nx × ny × nz slab of 8-node hexes with the supports of the indenter decks
+/// (`verification/ccx/contact/gen_decks.py`): u_z = 0 on the bottom face, u_x = 0 on the
+/// face x = 0 and u_y = 0 on the face y = 0 (symmetry planes), so nodes have 1–3 free
+/// equations.
+fn slab(nx: usize, ny: usize, nz: usize) -> Pattern {
+    let node = |i: usize, j: usize, k: usize| i + (nx + 1) * (j + (ny + 1) * k);
+    let nodes = (nx + 1) * (ny + 1) * (nz + 1);
+    let mut eq = vec![PRESCRIBED; 3 * nodes];
+    let mut next = 0;
+    for k in 0..=nz {
+        for j in 0..=ny {
+            for i in 0..=nx {
+                let fixed = [i == 0, j == 0, k == 0];
+                for (d, &f) in fixed.iter().enumerate() {
+                    if !f {
+                        eq[3 * node(i, j, k) + d] = next;
+                        next += 1;
+                    }
+                }
+            }
+        }
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                groups.push(
+                    [
+                        (0, 0, 0),
+                        (1, 0, 0),
+                        (1, 1, 0),
+                        (0, 1, 0),
+                        (0, 0, 1),
+                        (1, 0, 1),
+                        (1, 1, 1),
+                        (0, 1, 1),
+                    ]
+                    .iter()
+                    .map(|&(a, b, c)| node(i + a, j + b, k + c))
+                    .collect(),
+                );
+            }
+        }
+    }
+    Pattern::build(
+        &eq,
+        |n| 3 * n..3 * n + 3,
+        nodes,
+        groups.iter().map(|g| &g[..]),
+    )
+}
+
+/// On slabs with the supports of the indenter decks, the order weighted by equations
+/// fills L less than METIS's unweighted order in total, by faer's exact (simplicial)
+/// count, and never more than 0.2 % more on one slab (measured: 57 × 57 × 4, the 50 k
+/// deck's slab, 15.515 M against 15.529 M; 40 × 40 × 3 −1.9 %; 24 × 24 × 6 +0.1 %).
+#[test]
+fn vertex_weights_reduce_the_fill() {
+    let (mut weighted, mut unweighted) = (0, 0);
+    for (nx, ny, nz) in [
+        (57, 57, 4),
+        (32, 32, 4),
+        (40, 40, 3),
+        (24, 24, 6),
+        (30, 20, 4),
+    ] {
+        let p = &slab(nx, ny, nz);
+        let (fwd, _) = nested_dissection(p).expect("ordering");
+        let (w, u) = (
+            factor_entries(p, &fwd),
+            factor_entries(p, &unweighted_order(p)),
+        );
+        println!(
+            "{nx}×{ny}×{nz}: n = {}, nnz(L) weighted {w}, unweighted {u}",
+            p.n
+        );
+        assert!(
+            w * 1000 <= u * 1002,
+            "{nx}×{ny}×{nz}: weighted {w}, unweighted {u}"
+        );
+        weighted += w;
+        unweighted += u;
+    }
+    assert!(
+        weighted < unweighted,
+        "weighted {weighted}, unweighted {unweighted}"
+    );
+}
+
+/// Every supernode of the structure the solver analyses (`cholesky::RELAX`) holds at most
+/// the fraction of explicit zeros that the rule admits for its width w (the largest bound
+/// of an entry (n_max, bound) with n_max ≥ w), its zeros counted as its lower trapezoid
+/// w(w + 1)/2 + w r minus the exact column counts of its columns (faer's simplicial
+/// analysis); and the tightened rule stores fewer zeros than faer's default.
+#[test]
+fn relaxed_supernodes_keep_the_zero_bounds() {
+    let m = trisolve_mesh::hex(30, 30, 4, 5, usize::MAX, 1);
+    let p = &m.pattern;
+    let (fwd, _) = nested_dissection(p).expect("ordering");
+    let counts = column_counts(p, &fwd);
+    let exact: usize = counts.iter().sum();
+    let bound = |w: usize| {
+        cholesky::RELAX
+            .iter()
+            .filter(|&&(n_max, _)| n_max >= w)
+            .fold(0.0f64, |a, &(_, b)| a.max(b))
+    };
+    let mut stored = 0;
+    let mut worst = 0.0f64;
+    for (b, w, r) in supernodes(p, &fwd, cholesky::RELAX) {
+        let trapezoid = w * (w + 1) / 2 + w * r;
+        let entries: usize = counts[b..b + w].iter().sum();
+        assert!(
+            trapezoid >= entries,
+            "supernode at {b}: {trapezoid} < {entries}"
+        );
+        let zeros = (trapezoid - entries) as f64 / trapezoid as f64;
+        assert!(
+            zeros <= bound(w),
+            "supernode at {b}, {w} columns: {zeros} zeros > {}",
+            bound(w)
+        );
+        if w > 16 {
+            worst = worst.max(zeros);
+        }
+        stored += trapezoid;
+    }
+    let default: usize = supernodes(p, &fwd, SymbolicSupernodalParams::default().relax.unwrap())
+        .iter()
+        .map(|&(_, w, r)| w * (w + 1) / 2 + w * r)
+        .sum();
+    println!(
+        "entries of L: exact {exact}, relaxed {stored} (widest zero fraction above 16 columns {worst:.3}), faer's default relaxation {default}"
+    );
+    assert!(
+        exact < stored && stored < default,
+        "exact {exact}, relaxed {stored}, faer's default {default}"
+    );
 }
