@@ -316,6 +316,14 @@ pub fn nested_dissection(p: &Pattern) -> Result<(Vec<usize>, Vec<usize>), String
     Ok((fwd, inv))
 }
 
+/// One METIS call at a time in the process. METIS 5 draws its random numbers from state
+/// shared by the whole process (GKlib's generator, seeded at each call), so orderings
+/// computed at the same time in two threads — tests, or design points solved side by side
+/// — interleave their draws and come out different (valid, but different factors and so
+/// different bits): measured with 4 threads ordering one 2028-equation mesh 200 times each,
+/// 538 of 800 orders differed from the first without the lock, none with it.
+static METIS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// METIS_NodeND order of the vertices `kept` of the node graph (the subgraph without the
 /// `dense` ones), as original vertex numbers. Each vertex weighs its number of equations
 /// (1–3: a node with prescribed DOFs is a smaller part of a separator), so METIS balances
@@ -357,6 +365,7 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     let mut perm = vec![0 as metis_sys::idx_t; nv];
     let mut iperm = vec![0 as metis_sys::idx_t; nv];
     let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
+    let _alone = METIS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
     // xadj[nv], perm/iperm/vwgt nv, options METIS_NOPTIONS).
     let status = unsafe {
