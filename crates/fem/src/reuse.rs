@@ -17,10 +17,22 @@
 //! the age of the factor, so g is least when the next solve would cost more than g — the
 //! rule of the optimal replacement of an ageing machine (replace when the marginal cost
 //! reaches the average; Barlow & Proschan 1965, *Mathematical Theory of Reliability*,
-//! ch. 4). The next solve's cost per decade is predicted by the last one's: the factor is
-//! kept while c_k/d_k < g_k. The prediction is only a heuristic (a solve can still
-//! fail), so a failed GMRES with an old factor refactorises and retries in
-//! [`super::DirectSolver`].
+//! ch. 4). The next solve's cost per decade is predicted from the last two, as the rate
+//! r_k = c_k/d_k extrapolated along its trend and never below the last one:
+//!
+//!   r̂_{k+1} = max(r_k, 2 r_k − r_{k−1})   (r̂_2 = r_1),
+//!
+//! and the factor is kept while r̂_{k+1} < g_k. The cost grows with the factor's age, so
+//! the last rate alone under-predicts the next: on the 50 k DOF indenter (one sparsity
+//! pattern for the whole run, the factor spanning increments) a factor used for solves of
+//! 10, 11, 14 iterations was kept for a fourth of 26, where a fresh factor costs 12 + 9.
+//! Measured there (`gen_decks.py 33.1 57 4`; the same 23 increments, 109 Newton
+//! iterations, RF3 = −124.4938 N): the last rate 1352 GMRES iterations and 31
+//! factorisations, the extrapolated one 1205 and 38 (≈ 1.0 s less of the solver's
+//! 28 s at 15 ms per iteration and 0.17 s per factorisation); [`super::FACTOR_COST`] = 10
+//! instead of 12 changed the Newton history (110 iterations) and saved less (1307, 33).
+//! The prediction is only a heuristic (a solve can still fail), so a failed GMRES with
+//! an old factor refactorises and retries in [`super::DirectSolver`].
 
 /// The smallest number of decades a solve is credited with (η ≥ 0.1 still costs a solve).
 const MIN_DECADES: f64 = 1.0;
@@ -32,6 +44,7 @@ pub struct Cycle {
     cost: f64,
     decades: f64,
     last_rate: f64,
+    previous_rate: f64,
     solves: usize,
 }
 
@@ -51,13 +64,20 @@ impl Cycle {
         let c = (iterations + 1) as f64;
         self.cost += c;
         self.decades += d;
+        self.previous_rate = self.last_rate;
         self.last_rate = c / d;
         self.solves += 1;
     }
 
-    /// Whether the next solve should use the factor again: c_k/d_k < g_k.
+    /// Whether the next solve should use the factor again: r̂_{k+1} < g_k.
     pub fn keep(&self) -> bool {
-        self.solves == 0 || self.last_rate * self.decades < self.factor + self.cost
+        let predicted = if self.solves >= 2 {
+            self.last_rate
+                .max(2.0 * self.last_rate - self.previous_rate)
+        } else {
+            self.last_rate
+        };
+        self.solves == 0 || predicted * self.decades < self.factor + self.cost
     }
 }
 
@@ -67,28 +87,43 @@ mod tests {
 
     /// A factor worth 12 iterations, solves to η = 1e-6 (6 decades): the fresh solve takes
     /// 4 iterations (cost 5), the next 19 (cost 20). g after k solves is (12 + Σc)/(6k);
-    /// the factor is kept while the last cost is below (12 + Σc)/k.
+    /// the first reuse is predicted at the last rate, later ones along the trend.
     #[test]
-    fn keeps_the_factor_while_a_solve_costs_less_than_the_cycle_average() {
+    fn keeps_the_factor_while_the_predicted_solve_costs_less_than_the_cycle_average() {
         let mut c = Cycle::new(12.0);
         assert!(c.keep(), "a fresh factor is always used");
-        c.record(4, 1e-6); // 5 < (12 + 5)/1
+        c.record(4, 1e-6); // r̂ = 5/6 per decade < (12 + 5)/6
         assert!(c.keep());
-        c.record(19, 1e-6); // 20 > (12 + 25)/2
+        c.record(19, 1e-6); // r̂ = max(20, 2·20 − 5)/6 = 35/6 > (12 + 25)/12
         assert!(
             !c.keep(),
             "a solve dearer than the average per solve ends the cycle"
         );
-        // Per decade: the same cost at twice the decades is half the rate.
+        // A slow rise: costs 9, 10 → r̂ = 11/6 < (12 + 19)/12, kept; the last rate alone
+        // would keep after 9, 10, 13 (13 < (12 + 32)/3) where the trend, 16, ends it.
         let mut c = Cycle::new(12.0);
+        c.record(8, 1e-6);
+        c.record(9, 1e-6);
+        assert!(c.keep());
+        c.record(12, 1e-6);
+        assert!(!c.keep(), "16 per solve predicted > (12 + 32)/3");
+        // A falling rate predicts the last one, not less: costs 5, 30, 20 at no factor
+        // cost → r̂ = 20/6 per decade, 60 > 0 + 55 (the trend alone, 10/6, would keep).
+        let mut c = Cycle::new(0.0);
         c.record(4, 1e-6);
-        c.record(19, 1e-12); // 20/12 per decade < (12 + 25)/18
+        c.record(29, 1e-6);
+        c.record(19, 1e-6);
+        assert!(!c.keep());
+        // Per decade: twice the cost at twice the decades is the same rate.
+        let mut c = Cycle::new(12.0);
+        c.record(4, 1e-3); // 5/3 per decade
+        c.record(9, 1e-6); // 10/6: r̂ = max(10/6, 20/6 − 10/6) = 10/6 < (12 + 15)/9
         assert!(c.keep());
         // A tolerance looser than 0.1 is credited one decade, never zero or negative.
         let mut c = Cycle::new(1.0);
         c.record(0, 0.5); // 1 < 1 + 1
         assert!(c.keep());
-        c.record(2, 2.0); // 3 per decade vs (1 + 4)/2
+        c.record(2, 2.0); // r̂ = max(3, 6 − 1) = 5 per decade vs (1 + 4)/2
         assert!(!c.keep());
     }
 }
