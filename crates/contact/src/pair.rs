@@ -20,11 +20,11 @@
 mod nodal;
 mod points;
 
-use crate::kernel::{eval, eval_with_tangent};
 use crate::law::{LawParams, Status};
 use crate::node_area::NodeAreas;
 use crate::results::{PairResults, ResultsHandle, summarize};
 use crate::surface::Facet;
+use points::Block;
 use rayon::prelude::*;
 use seatlab_fem::{Contribution, ContributionError, DofMap, Sink, State, Update, Verdict};
 use seatlab_model::AnalyticSurface;
@@ -52,8 +52,9 @@ pub const HISTORY_KEYS: [&str; 13] = [
 ];
 
 /// Contact points evaluated in parallel before their blocks are added to the system (bounds
-/// the buffered tangent blocks to a few MB).
-const ASSEMBLY_CHUNK: usize = 2048;
+/// the buffered tangent blocks to a few MB; small enough that adding a chunk overlaps the
+/// evaluation of the next in a fine pipeline).
+const ASSEMBLY_CHUNK: usize = 512;
 
 /// Status flips of a point within one increment after which it is held closed.
 pub const CHATTER_FLIPS: u32 = 4;
@@ -294,31 +295,33 @@ impl Contribution for ContactPair {
     }
 
     /// Points are evaluated in parallel, a chunk at a time, and added to the sink in point
-    /// order (the same sums as a serial loop).
+    /// order (the same sums as a serial loop); a chunk is added while the next one is
+    /// evaluated, so that the adding thread's serial work overlaps the other workers'.
     fn assemble(&self, st: &State, sink: &mut Sink) -> Result<(), ContributionError> {
         let tangent = sink.wants_tangent();
+        let fa = self.facet_areas(st, tangent);
         let n = self.points.len();
-        for start in (0..n).step_by(ASSEMBLY_CHUNK) {
-            let blocks: Vec<_> = (start..n.min(start + ASSEMBLY_CHUNK))
+        let evaluate = |start: usize| -> Vec<Block> {
+            (start..n.min(start + ASSEMBLY_CHUNK))
                 .into_par_iter()
-                .filter_map(|k| {
-                    let mut g = self.gather(st, k)?;
-                    self.reproject(st, k, &mut g);
-                    let inp = self.input(k, &g);
-                    let nq = g.q.len();
-                    Some(if tangent {
-                        let (out, kk) = eval_with_tangent(&inp, &g.q);
-                        self.with_area_derivative(st, k, g.dofs, out.r[..nq].to_vec(), kk)
-                    } else {
-                        let out = eval::<f64>(&inp, &g.q);
-                        (g.dofs, out.r[..nq].to_vec(), Vec::new())
-                    })
-                })
-                .collect();
-            for (dofs, r, k) in &blocks {
-                sink.add_block(dofs, r, k);
+                .filter_map(|k| self.block(st, k, tangent, fa.as_ref()))
+                .collect()
+        };
+        let add = |sink: &mut Sink, blocks: &[Block]| {
+            for b in blocks {
+                sink.add_rows(&b.dofs[..b.rows], &b.dofs, &b.r, &b.k);
             }
+        };
+        let mut ready = evaluate(0);
+        for start in (ASSEMBLY_CHUNK..n).step_by(ASSEMBLY_CHUNK) {
+            let mut next = Vec::new();
+            rayon::in_place_scope(|s| {
+                s.spawn(|_| next = evaluate(start));
+                add(sink, &ready);
+            });
+            ready = next;
         }
+        add(sink, &ready);
         Ok(())
     }
 

@@ -213,22 +213,29 @@ impl<'a> Sink<'a> {
     /// Adds a dense block: `r[i]` to DOF `dofs[i]`, `k[i * n + j]` to K[dofs[i], dofs[j]]
     /// (`k` row-major, n = `dofs.len()`; pass an empty `k` to add residuals only).
     pub fn add_block(&mut self, dofs: &[usize], r: &[f64], k: &[f64]) {
-        let n = dofs.len();
-        for (i, &di) in dofs.iter().enumerate() {
+        self.add_rows(dofs, dofs, r, k);
+    }
+
+    /// Adds a dense rectangular block: `r[i]` to DOF `rows[i]`, `k[i * n + j]` to
+    /// K[rows[i], cols[j]] (`k` row-major, n = `cols.len()`; pass an empty `k` to add
+    /// residuals only) — for a block whose other rows are zero, which need no additions.
+    pub fn add_rows(&mut self, rows: &[usize], cols: &[usize], r: &[f64], k: &[f64]) {
+        for (i, &di) in rows.iter().enumerate() {
             self.add_residual(di, r[i]);
         }
-        if k.len() != n * n || !self.wants_tangent() {
+        let n = cols.len();
+        if k.len() != rows.len() * n || !self.wants_tangent() {
             return;
         }
         if let Tangent::System(t) = &mut self.tangent {
-            let missed = t.add_block(dofs, k);
+            let missed = t.add_block(rows, cols, k);
             self.missed = self.missed.or(missed);
             return;
         }
         // Column by column: a compressed-column search then finds each entry next to the
         // previous one.
-        for (j, &dj) in dofs.iter().enumerate() {
-            for (i, &di) in dofs.iter().enumerate() {
+        for (j, &dj) in cols.iter().enumerate() {
+            for (i, &di) in rows.iter().enumerate() {
                 self.add_tangent(di, dj, k[i * n + j]);
             }
         }

@@ -4,7 +4,8 @@
 use super::{ContactPair, MasterSide, RigidShape, SlaveSide, pos};
 use crate::geom::facet::{boundary_edges, project};
 use crate::geom::search::{BucketGrid, bounding_box};
-use crate::kernel::{Master, PointInput, PointOutput, RigidPlacement, eval};
+use crate::kernel::{Master, PointInput, PointOutput, RigidPlacement, eval, eval_with_tangent};
+use crate::node_area::FacetAreas;
 use crate::rotation;
 use crate::surface::Facet;
 use rayon::prelude::*;
@@ -59,13 +60,51 @@ impl ContactPair {
     /// current areas the nodes of its facets.
     pub(crate) fn coupled_nodes(&self, owner: usize) -> Vec<usize> {
         match (&self.slave, &self.node_areas) {
-            (SlaveSide::Nodes(_), Some(a)) => a.nodes_of(owner),
+            (SlaveSide::Nodes(_), Some(a)) => a.nodes_of(owner).to_vec(),
             _ => self.slave_nodes(owner).to_vec(),
         }
     }
 
-    /// Adds the area derivative of node point k to its block: with r = A r̂ (the kernel's
-    /// residual at weight A), ∂r/∂x_b += r̂ ⊗ ∂A/∂x_b over the nodes b of the node's facets.
+    /// Point k's residual and, if `tangent`, tangent block at `st` (`None` if unpaired).
+    pub(super) fn block(
+        &self,
+        st: &State,
+        k: usize,
+        tangent: bool,
+        fa: Option<&FacetAreas>,
+    ) -> Option<Block> {
+        let mut g = self.gather(st, k, fa)?;
+        self.reproject(st, k, &mut g);
+        let inp = self.input(k, &g);
+        let nq = g.q.len();
+        Some(if tangent {
+            let (out, kk) = eval_with_tangent(&inp, &g.q);
+            let r = out.r[..nq].to_vec();
+            self.with_area_derivative(st, k, g.dofs, r, kk, fa)
+        } else {
+            let out = eval::<f64>(&inp, &g.q);
+            Block {
+                dofs: g.dofs,
+                rows: nq,
+                r: out.r[..nq].to_vec(),
+                k: Vec::new(),
+            }
+        })
+    }
+
+    /// The slave facets' area elements at the current state (with their derivatives if
+    /// `derivatives`), for a node slave with current areas; `None` otherwise.
+    pub(crate) fn facet_areas(&self, st: &State, derivatives: bool) -> Option<FacetAreas> {
+        let (SlaveSide::Nodes(_), Some(a)) = (&self.slave, &self.node_areas) else {
+            return None;
+        };
+        Some(a.facet_areas(|n| pos(st.model.nodes[n], st.u, st.dofs, n), derivatives))
+    }
+
+    /// Point k's block with the area derivative of a node point: with r = A r̂ (the
+    /// kernel's residual at weight A), ∂r/∂x_b += r̂ ⊗ ∂A/∂x_b over the nodes b of the
+    /// node's facets, which join the block's columns (not its rows: their residual and
+    /// tangent rows are zero). `fa`: the facet areas at `st` with derivatives.
     pub(super) fn with_area_derivative(
         &self,
         st: &State,
@@ -73,17 +112,26 @@ impl ContactPair {
         dofs: Vec<usize>,
         r: Vec<f64>,
         kk: Vec<f64>,
-    ) -> (Vec<usize>, Vec<f64>, Vec<f64>) {
-        let (SlaveSide::Nodes(_), Some(a)) = (&self.slave, &self.node_areas) else {
-            return (dofs, r, kk);
-        };
-        let (area, grad) = a.gradient(self.points[k].owner, |n| {
-            pos(st.model.nodes[n], st.u, st.dofs, n)
-        });
-        if area <= 0.0 {
-            return (dofs, r, kk);
-        }
+        fa: Option<&FacetAreas>,
+    ) -> Block {
         let n0 = dofs.len();
+        let (Some(a), Some(fa)) = (&self.node_areas, fa) else {
+            return Block {
+                dofs,
+                rows: n0,
+                r,
+                k: kk,
+            };
+        };
+        let (area, grad) = a.gradient(self.points[k].owner, fa);
+        if area <= 0.0 {
+            return Block {
+                dofs,
+                rows: n0,
+                r,
+                k: kk,
+            };
+        }
         let mut all = dofs;
         let cols: Vec<(usize, [f64; 3])> = grad
             .iter()
@@ -97,7 +145,7 @@ impl ContactPair {
             })
             .collect();
         let m = all.len();
-        let mut km = vec![0.0; m * m];
+        let mut km = vec![0.0; n0 * m];
         for i in 0..n0 {
             km[i * m..i * m + n0].copy_from_slice(&kk[i * n0..(i + 1) * n0]);
             let rh = r[i] / area;
@@ -107,9 +155,12 @@ impl ContactPair {
                 }
             }
         }
-        let mut rm = r;
-        rm.resize(m, 0.0);
-        (all, rm, km)
+        Block {
+            dofs: all,
+            rows: n0,
+            r,
+            k: km,
+        }
     }
 
     /// Current position of a contact point.
@@ -257,7 +308,8 @@ impl ContactPair {
     }
 
     /// Local DOF values, global DOF numbers and reference/converged coordinates of point k.
-    pub(super) fn gather(&self, st: &State, k: usize) -> Option<Gathered> {
+    /// `fa`: the facet areas at `st` ([`Self::facet_areas`]), if the pair has them.
+    pub(super) fn gather(&self, st: &State, k: usize, fa: Option<&FacetAreas>) -> Option<Gathered> {
         let s = &self.state[k];
         let (mf, xi, on_edge) = s.pairing?;
         let pt = &self.points[k];
@@ -269,7 +321,10 @@ impl ContactPair {
             g.xs0.push(st.model.nodes[n]);
             g.xsn.push(pos(st.model.nodes[n], &self.u_last, st.dofs, n));
         }
-        g.weight = self.node_area(st, k).unwrap_or(pt.weight);
+        g.weight = match (&self.node_areas, fa) {
+            (Some(a), Some(fa)) => a.area_from(pt.owner, fa),
+            _ => self.node_area(st, k).unwrap_or(pt.weight),
+        };
         g.master_facet = mf;
         g.xi = xi;
         g.on_edge = on_edge;
@@ -362,15 +417,25 @@ impl ContactPair {
 
     /// Evaluates every paired point in f64 at the current state.
     pub(crate) fn evaluate_all(&self, st: &State) -> Vec<Option<PointOutput<f64>>> {
+        let fa = self.facet_areas(st, false);
         (0..self.points.len())
             .into_par_iter()
             .map(|k| {
-                let mut g = self.gather(st, k)?;
+                let mut g = self.gather(st, k, fa.as_ref())?;
                 self.reproject(st, k, &mut g);
                 Some(eval::<f64>(&self.input(k, &g), &g.q))
             })
             .collect()
     }
+}
+
+/// A point's entries: the residual `r` on `dofs[..rows]` and the tangent (row-major,
+/// `rows` × `dofs.len()`, empty without the tangent) of those rows over all `dofs`.
+pub(crate) struct Block {
+    pub(super) dofs: Vec<usize>,
+    pub(super) rows: usize,
+    pub(super) r: Vec<f64>,
+    pub(super) k: Vec<f64>,
 }
 
 /// Per-point gathered data.

@@ -154,23 +154,28 @@ impl<'a> Target<'a> {
         }
     }
 
-    /// K[dofs[i], dofs[j]] += k[i·n + j] for the dense row-major block `k`, n = `dofs.len()`;
+    /// K[rows[i], cols[j]] += k[i·n + j] for the dense row-major block `k`, n = `cols.len()`;
     /// returns the first entry outside the pattern, if any. The same sums as [`Target::add`]
     /// entry by entry, column by column: the block's free rows are sorted by equation once,
     /// and each column's positions are then found in one forward sweep of its rows
     /// ([`seek`]).
-    pub fn add_block(&mut self, dofs: &[usize], k: &[f64]) -> Option<(usize, usize)> {
-        let n = dofs.len();
+    pub fn add_block(
+        &mut self,
+        rows: &[usize],
+        cols: &[usize],
+        k: &[f64],
+    ) -> Option<(usize, usize)> {
+        let n = cols.len();
         self.rows.clear();
         self.rows.extend(
-            dofs.iter()
+            rows.iter()
                 .enumerate()
                 .filter_map(|(i, &d)| (self.eq[d] != PRESCRIBED).then_some((self.eq[d], i))),
         );
         // Stable: equal rows keep their order in the block, hence their order of summation.
         self.rows.sort_by_key(|&(er, _)| er);
         let mut missed = None;
-        for (j, &dj) in dofs.iter().enumerate() {
+        for (j, &dj) in cols.iter().enumerate() {
             let ec = self.eq[dj];
             if ec == PRESCRIBED {
                 if let Some(d) = self.dup {
@@ -190,7 +195,7 @@ impl<'a> Target<'a> {
                     self.log.log(p, self.values);
                     self.values[p] += k[i * n + j];
                 } else if missed.is_none() {
-                    missed = Some((dofs[i], dj));
+                    missed = Some((rows[i], dj));
                 }
             }
         }
@@ -214,7 +219,61 @@ fn seek(col: &[usize], mut from: usize, row: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::seek;
+    use super::{Target, Undo, seek};
+    use crate::sparse::{PRESCRIBED, Pattern};
+
+    /// A rectangular block (rows of one node over the columns of four, one DOF prescribed)
+    /// gives the bits of the same block padded with zero rows to a square one, and of the
+    /// entries added one by one (on values that start non-zero, with a Δu_p).
+    #[test]
+    fn rectangular_block_matches_padded_block_and_entries() {
+        let eq: Vec<usize> = (0..12)
+            .scan(0, |k, g| {
+                Some(if g == 4 {
+                    PRESCRIBED
+                } else {
+                    *k += 1;
+                    *k - 1
+                })
+            })
+            .collect();
+        let nodes = [0, 1, 2, 3];
+        let pattern = Pattern::build(&eq, |n| 3 * n..3 * n + 3, 4, std::iter::once(&nodes[..]));
+        let dup: Vec<f64> = (0..12).map(|g| if g == 4 { 0.3 } else { 0.0 }).collect();
+        // Rows: node 2's DOFs; columns: all DOFs in a scrambled order.
+        let rows = [6, 7, 8];
+        let cols = [9, 3, 0, 6, 1, 7, 4, 8, 2, 10, 5, 11];
+        let k: Vec<f64> = (0..36).map(|i| (i as f64 * 0.37).sin() / 3.0).collect();
+        let start: Vec<f64> = (0..pattern.nnz()).map(|p| 1.0 / (p as f64 + 7.0)).collect();
+        let run = |f: &dyn Fn(&mut Target)| {
+            let (mut rhs, mut values, mut log) = (vec![0.1; 11], start.clone(), Undo::default());
+            let mut t = Target::new(&eq, &pattern, Some(&dup), &mut rhs, &mut values, &mut log);
+            f(&mut t);
+            (rhs, values)
+        };
+        let rect = run(&|t| assert_eq!(t.add_block(&rows, &cols, &k), None));
+        let padded = run(&|t| {
+            let mut kp = vec![0.0; 144];
+            for (i, &r) in rows.iter().enumerate() {
+                let pos = cols.iter().position(|&c| c == r).unwrap();
+                kp[pos * 12..pos * 12 + 12].copy_from_slice(&k[i * 12..i * 12 + 12]);
+            }
+            assert_eq!(t.add_block(&cols, &cols, &kp), None);
+        });
+        let entries = run(&|t| {
+            for (j, &c) in cols.iter().enumerate() {
+                for (i, &r) in rows.iter().enumerate() {
+                    assert!(t.add(r, c, k[i * 12 + j]));
+                }
+            }
+        });
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for other in [&padded, &entries] {
+            assert_eq!(bits(&rect.0), bits(&other.0));
+            assert_eq!(bits(&rect.1), bits(&other.1));
+        }
+        assert_ne!(bits(&rect.1), bits(&start));
+    }
 
     /// Galloping finds what a binary search over the whole tail finds, from any start.
     #[test]
