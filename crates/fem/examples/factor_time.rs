@@ -41,7 +41,7 @@ fn main() {
         cholesky::symbolic_ref(p),
         Side::Lower,
         SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&fwd, &inv, n)),
-        cholesky::symbolic_params(),
+        CholeskySymbolicParams::default(),
     )
     .expect("symbolic");
     let t0 = Instant::now();

@@ -39,7 +39,7 @@ fn main() {
         cholesky::symbolic_ref(p),
         Side::Lower,
         SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&fwd, &inv, n)),
-        cholesky::symbolic_params(),
+        CholeskySymbolicParams::default(),
     )
     .expect("symbolic");
     let a32: Vec<f32> = m.values.iter().map(|&v| v as f32).collect();

@@ -3,7 +3,8 @@
 //! of each node, expanded to the free equations of each node and handed to faer as a
 //! custom permutation (measured 4–6× faster than AMD at 150 k DOFs:
 //! `shared/reference/sparse-solvers.md`); faer's supernodal symbolic analysis
-//! (low-level `faer::sparse::linalg::cholesky` API, relaxed supernodes: [`RELAX`]) once per pattern,
+//! (low-level `faer::sparse::linalg::cholesky` API, faer's supernode relaxation: see
+//! [`Symmetric::analyse`]) once per pattern,
 //! and the numeric LLᵀ refactorised into the same buffers by [`trisolve::TreeFactor`]
 //! (tree-parallel over the nested-dissection subtrees, in faer's layout; faer's own
 //! numeric LLᵀ for a simplicial structure); on a non-positive pivot faer's intranodal
@@ -28,7 +29,6 @@ pub mod trisolve;
 use crate::sparse::Pattern;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::SymbolicSupernodalParams;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, IntranodeLbltRef, LltRef, SymbolicCholesky, SymmetricOrdering,
     factorize_symbolic_cholesky,
@@ -75,6 +75,19 @@ pub struct Symmetric {
 
 impl Symmetric {
     /// Orders `pattern` with METIS on its node graph and runs the symbolic Cholesky.
+    ///
+    /// Supernodes are amalgamated by faer's default rule (two supernodes of n columns
+    /// together merge if the merged block's fraction of explicit zeros is below 1.0, 0.8,
+    /// 0.1, 0.05 for n ≤ 4, 16, 48, ∞). Tried and not adopted: 0.05 and 0.02 for the last
+    /// two. On the 50 k DOF indenter's pattern (`gen_decks.py 33.1 57 4`, weighted order)
+    /// the entries a triangular solve reads (the supernodes' lower trapezoids) fall 20.658 M
+    /// → 20.547 M (exact nnz(L) 20.501 M), the factorisation's flops Σ (column length)²
+    /// 1.4658e10 → 1.4575e10, but the f32 factor's rounding moved the run's counts against
+    /// it: the 17 k DOF deck (`gen_decks.py 33.1 32 4`) took 1274 GMRES iterations and 30
+    /// factorisations instead of 1216 and 31, the 50 k deck 110 Newton and 1363 GMRES
+    /// iterations instead of 109 and 1357 (RF3 the same to 7 digits). No amalgamation at
+    /// all: 20.501 M entries, but a slower factorisation (1 thread, load 3.4, median of 7:
+    /// 325 ms against 302 ms).
     pub fn analyse(pattern: &Pattern, par: Par) -> Result<Self, String> {
         let n = pattern.n;
         let (fwd, inv) = nested_dissection(pattern)?;
@@ -83,7 +96,7 @@ impl Symmetric {
             symbolic_ref(pattern),
             Side::Lower,
             SymmetricOrdering::Custom(perm),
-            symbolic_params(),
+            CholeskySymbolicParams::default(),
         )
         .map_err(|e| format!("symbolic Cholesky: {e:?}"))?;
         let req = StackReq::any_of(&[
@@ -260,30 +273,6 @@ fn faer_llt<T: faer::traits::RealField>(
         .is_ok()
 }
 
-/// faer's supernode relaxation (amalgamation) rule: two supernodes of n columns together
-/// are merged if the merged block has a fraction of explicit zeros below the bound of the
-/// first entry (n ≤ n_max, bound) that admits n. faer's default is
-/// [(4, 1.0), (16, 0.8), (48, 0.1), (∞, 0.05)]; the last two are tightened here to 0.05 and
-/// 0.02: every zero stored is read by both triangular solves of each GMRES iteration (the
-/// solves are bandwidth bound), and in the wide supernodes of the top separators (> 16
-/// columns) amalgamation saves little kernel overhead. Measured on the 50 k DOF indenter's
-/// pattern (46 516 equations, `gen_decks.py 33.1 57 4`, weighted METIS order): the lower
-/// trapezoids of the supernodes (the entries a solve reads) 20.658 M → 20.547 M entries
-/// (exact nnz(L), simplicial: 20.501 M), factorisation flops Σ (column length)² 1.4658e10 →
-/// 1.4575e10, supernodes 4173 → 4312; no amalgamation at all (fundamental supernodes,
-/// 5214): 20.501 M entries but a slower numeric factorisation (1 thread, load 3.4, median
-/// of 7: 325 ms against 302 ms).
-pub const RELAX: &[(usize, f64)] = &[(4, 1.0), (16, 0.8), (48, 0.05), (usize::MAX, 0.02)];
-
-/// The parameters of every symbolic analysis here: faer's (AMD control and the
-/// supernodal/simplicial choice) with the relaxation [`RELAX`].
-pub fn symbolic_params() -> CholeskySymbolicParams<'static> {
-    CholeskySymbolicParams {
-        supernodal_params: SymbolicSupernodalParams { relax: Some(RELAX) },
-        ..Default::default()
-    }
-}
-
 pub fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
     SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.colptr, None, &p.rowidx)
 }
@@ -365,7 +354,9 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     let mut perm = vec![0 as metis_sys::idx_t; nv];
     let mut iperm = vec![0 as metis_sys::idx_t; nv];
     let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
-    let _alone = METIS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let _alone = METIS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
     // xadj[nv], perm/iperm/vwgt nv, options METIS_NOPTIONS).
     let status = unsafe {

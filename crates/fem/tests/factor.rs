@@ -41,7 +41,7 @@ fn analyse(m: &Mesh) -> SymbolicCholesky<usize> {
     let (fwd, inv) = cholesky::nested_dissection(p).unwrap();
     let params = CholeskySymbolicParams {
         supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-        ..cholesky::symbolic_params()
+        ..Default::default()
     };
     factorize_symbolic_cholesky(
         cholesky::symbolic_ref(p),

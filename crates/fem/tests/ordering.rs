@@ -1,15 +1,12 @@
 //! The fill-reducing order of the symmetric factorisations (`cholesky::nested_dissection`)
-//! and the supernodal structure built on it:
+//! in two respects:
 //! - a dense vertex: a hub node coupled to the whole top face of a hex block, as a rigid
 //!   body's reference node is coupled to the contact surface it presses. AMD's rule
 //!   (Amestoy, Davis & Duff 2004) takes vertices of more than max(16, 10√n) neighbours out
 //!   of the graph and numbers them last; eliminated last, the hub adds at most its own rows
 //!   to the factor, however many of its couplings are declared;
 //! - METIS's vertex weights (the equations of each node) against METIS's unweighted order,
-//!   by the exact nnz(L) of faer's simplicial analysis;
-//! - the supernode relaxation (`cholesky::RELAX`): the explicit zeros of every supernode,
-//!   counted against the exact column counts of the simplicial analysis, within the bound
-//!   the rule sets for its width.
+//!   by the exact nnz(L) of faer's simplicial analysis.
 
 use seatlab_fem::sparse;
 use sparse::{PRESCRIBED, Pattern};
@@ -17,15 +14,13 @@ use sparse::{PRESCRIBED, Pattern};
 #[allow(dead_code)] // the test uses the ordering and the symbolic analysis only
 #[path = "../src/cholesky.rs"]
 mod cholesky;
-mod trisolve_mesh;
 
 use cholesky::{nested_dissection, symbolic_ref};
 use faer::Side;
 use faer::perm::PermRef;
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::linalg::SymbolicSupernodalParams;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
 };
 
 /// An nx × ny × nz block of 8-node hexes (3 equations per node, the face k = 0
@@ -69,16 +64,16 @@ fn block_with_hub(nx: usize, ny: usize, nz: usize, hub_to: impl Fn(usize) -> boo
     )
 }
 
-/// faer's symbolic Cholesky of `p` in the order `fwd` with `params`.
-fn symbolic(
-    p: &Pattern,
-    fwd: &[usize],
-    params: CholeskySymbolicParams<'_>,
-) -> faer::sparse::linalg::cholesky::SymbolicCholesky<usize> {
+/// Entries of L (exact: simplicial, no supernode padding) of `p` in the order `fwd`.
+fn factor_entries(p: &Pattern, fwd: &[usize]) -> usize {
     let mut inv = vec![0; p.n];
     for (new, &old) in fwd.iter().enumerate() {
         inv[old] = new;
     }
+    let params = CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+        ..Default::default()
+    };
     let perm = PermRef::new_checked(fwd, &inv, p.n);
     factorize_symbolic_cholesky(
         symbolic_ref(p),
@@ -87,46 +82,7 @@ fn symbolic(
         params,
     )
     .expect("symbolic Cholesky")
-}
-
-/// The exact column counts of L (simplicial: no supernode padding) of `p` in the order
-/// `fwd`, in factor order.
-fn column_counts(p: &Pattern, fwd: &[usize]) -> Vec<usize> {
-    let params = CholeskySymbolicParams {
-        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
-        ..Default::default()
-    };
-    match symbolic(p, fwd, params).raw() {
-        SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr().windows(2).map(|w| w[1] - w[0]).collect(),
-        SymbolicCholeskyRaw::Supernodal(_) => panic!("simplicial forced"),
-    }
-}
-
-/// Entries of L (exact: simplicial, no supernode padding) of `p` in the order `fwd`.
-fn factor_entries(p: &Pattern, fwd: &[usize]) -> usize {
-    column_counts(p, fwd).iter().sum()
-}
-
-/// The supernodes of faer's supernodal structure with the relaxation `relax`: first
-/// column, columns w and off-diagonal pattern rows r of each.
-fn supernodes(p: &Pattern, fwd: &[usize], relax: &[(usize, f64)]) -> Vec<(usize, usize, usize)> {
-    let params = CholeskySymbolicParams {
-        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-        supernodal_params: SymbolicSupernodalParams { relax: Some(relax) },
-        ..Default::default()
-    };
-    match symbolic(p, fwd, params).raw() {
-        SymbolicCholeskyRaw::Supernodal(s) => {
-            let rows = s.col_ptr_for_row_idx();
-            (0..s.n_supernodes())
-                .map(|k| {
-                    let b = s.supernode_begin()[k];
-                    (b, s.supernode_end()[k] - b, rows[k + 1] - rows[k])
-                })
-                .collect()
-        }
-        SymbolicCholeskyRaw::Simplicial(_) => panic!("supernodal forced"),
-    }
+    .len_val()
 }
 
 /// 20 × 20 × 2 hexes: 1324 vertices, so a vertex is dense above 363 neighbours; the hub
@@ -276,56 +232,5 @@ fn vertex_weights_reduce_the_fill() {
     assert!(
         weighted < unweighted,
         "weighted {weighted}, unweighted {unweighted}"
-    );
-}
-
-/// Every supernode of the structure the solver analyses (`cholesky::RELAX`) holds at most
-/// the fraction of explicit zeros that the rule admits for its width w (the largest bound
-/// of an entry (n_max, bound) with n_max ≥ w), its zeros counted as its lower trapezoid
-/// w(w + 1)/2 + w r minus the exact column counts of its columns (faer's simplicial
-/// analysis); and the tightened rule stores fewer zeros than faer's default.
-#[test]
-fn relaxed_supernodes_keep_the_zero_bounds() {
-    let m = trisolve_mesh::hex(30, 30, 4, 5, usize::MAX, 1);
-    let p = &m.pattern;
-    let (fwd, _) = nested_dissection(p).expect("ordering");
-    let counts = column_counts(p, &fwd);
-    let exact: usize = counts.iter().sum();
-    let bound = |w: usize| {
-        cholesky::RELAX
-            .iter()
-            .filter(|&&(n_max, _)| n_max >= w)
-            .fold(0.0f64, |a, &(_, b)| a.max(b))
-    };
-    let mut stored = 0;
-    let mut worst = 0.0f64;
-    for (b, w, r) in supernodes(p, &fwd, cholesky::RELAX) {
-        let trapezoid = w * (w + 1) / 2 + w * r;
-        let entries: usize = counts[b..b + w].iter().sum();
-        assert!(
-            trapezoid >= entries,
-            "supernode at {b}: {trapezoid} < {entries}"
-        );
-        let zeros = (trapezoid - entries) as f64 / trapezoid as f64;
-        assert!(
-            zeros <= bound(w),
-            "supernode at {b}, {w} columns: {zeros} zeros > {}",
-            bound(w)
-        );
-        if w > 16 {
-            worst = worst.max(zeros);
-        }
-        stored += trapezoid;
-    }
-    let default: usize = supernodes(p, &fwd, SymbolicSupernodalParams::default().relax.unwrap())
-        .iter()
-        .map(|&(_, w, r)| w * (w + 1) / 2 + w * r)
-        .sum();
-    println!(
-        "entries of L: exact {exact}, relaxed {stored} (widest zero fraction above 16 columns {worst:.3}), faer's default relaxation {default}"
-    );
-    assert!(
-        exact < stored && stored < default,
-        "exact {exact}, relaxed {stored}, faer's default {default}"
     );
 }
