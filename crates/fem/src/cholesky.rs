@@ -319,7 +319,10 @@ static METIS: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// and minimises separators in equations, the unknowns of the factor. Measured on the 50 k
 /// DOF indenter's pattern (46 516 equations on 16 819 nodes: 12 996 with 3 equations, 3705
 /// with 2, 118 with 1): exact nnz(L) 20.619 M → 20.501 M (−0.6 %), flops 1.4715e10 →
-/// 1.4555e10 (−1.1 %), ordering 0.23 → 0.17 s. The other METIS options were tried on the
+/// 1.4555e10 (−1.1 %), ordering 0.23 → 0.17 s; the entries a triangular solve reads (the
+/// supernodes' lower trapezoids) 20.794 M → 20.658 M; the run (HEAD 3ed8b32, counts) 23
+/// increments, 109 Newton iterations, 39 factorisations and 1203 GMRES iterations against
+/// 23, 109, 38, 1205 unweighted, RF3 the same to 7 digits. The other METIS options were tried on the
 /// same pattern (unweighted; exact nnz(L) in M): NSEPS 2/4/8 20.60/20.54/20.58 (ordering
 /// 0.40/0.57/1.04 s), UFACTOR 1/30/100/400 20.59/20.59/20.57/20.70, CCORDER 20.60, CTYPE
 /// RM 20.56; NITER 30, COMPRESS 0, NO2HOP, RTYPE SEP1SIDED, IPTYPE EDGE no change. With
