@@ -26,11 +26,14 @@
 //! the last rate alone under-predicts the next: on the 50 k DOF indenter (one sparsity
 //! pattern for the whole run, the factor spanning increments) a factor used for solves of
 //! 10, 11, 14 iterations was kept for a fourth of 26, where a fresh factor costs 12 + 9.
-//! Measured there (`gen_decks.py 33.1 57 4`; the same 23 increments, 109 Newton
-//! iterations, RF3 = −124.4938 N): the last rate 1352 GMRES iterations and 31
-//! factorisations, the extrapolated one 1205 and 38 (≈ 1.0 s less of the solver's
-//! 28 s at 15 ms per iteration and 0.17 s per factorisation); [`super::FACTOR_COST`] = 10
-//! instead of 12 changed the Newton history (110 iterations) and saved less (1307, 33).
+//! Measured there (`gen_decks.py 33.1 57 4`, HEAD 3ed8b32 with and without this rule;
+//! the same 23 increments, 109 Newton iterations, RF3 = −124.4938 N): the last rate 1357
+//! GMRES iterations and 30 factorisations, the extrapolated one 1203 and 39; the
+//! factorisations and solves 32.8 → 29.5 s (load 2.3) and 41.8 → 42.2 s (load 1–3), a pair
+//! each: the saving (predicted ≈ 1 s at 15 ms per iteration, 0.17 s per factorisation) is
+//! within the machine's noise. [`super::FACTOR_COST`] = 10 instead of 12 changed the
+//! Newton history (110 iterations) and saved less (1307 GMRES iterations, 33
+//! factorisations).
 //! The prediction is only a heuristic (a solve can still fail), so a failed GMRES with
 //! an old factor refactorises and retries in [`super::DirectSolver`].
 
