@@ -23,16 +23,21 @@ use std::collections::{BTreeSet, HashMap};
 pub(crate) const CANDIDATE_RINGS: usize = 2;
 
 impl ContactPair {
-    /// The DOF groups of the candidate couples (see the module documentation); a rigid
-    /// master's block does not depend on the facet, so every owner is declared with facet 0.
-    pub(crate) fn candidate_groups(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
+    /// The candidate couples (slave owner, master facet; see the module documentation): a
+    /// rigid master's block does not depend on the facet, so every owner with facet 0.
+    pub(crate) fn candidate_couples(&self) -> Vec<(usize, usize)> {
         if let MasterSide::Rigid { .. } = self.master {
-            groups.extend((0..self.owners()).map(|o| self.coupling_group(dofs, o, 0)));
-            return;
+            return (0..self.owners()).map(|o| (o, 0)).collect();
         }
-        let found = rings(&self.pattern, &self.owner_neighbours(), CANDIDATE_RINGS);
+        rings(&self.pattern, &self.owner_neighbours(), CANDIDATE_RINGS)
+            .into_iter()
+            .collect()
+    }
+
+    /// The DOF groups of the candidate couples.
+    pub(crate) fn candidate_groups(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) {
         groups.extend(
-            found
+            self.candidate_couples()
                 .into_iter()
                 .map(|(o, mf)| self.coupling_group(dofs, o, mf)),
         );

@@ -233,6 +233,18 @@ impl Contribution for ContactPair {
         self.candidate_groups(dofs, groups);
     }
 
+    /// The paired and candidate couples' core groups ([`ContactPair::core_group`]): a node
+    /// slave's area-ring couplings are left to GMRES. On the 50 k indenter the factor
+    /// shrinks by a quarter and GMRES needs as many iterations.
+    fn preconditioner_connectivity(&self, dofs: &DofMap, groups: &mut Vec<Vec<usize>>) -> bool {
+        if self.node_areas.is_none() {
+            return false;
+        }
+        let couples = self.pattern.iter().copied().chain(self.candidate_couples());
+        groups.extend(couples.map(|(sf, mf)| self.core_group(dofs, sf, mf)));
+        true
+    }
+
     /// Never: even frictionless, the consistent tangent of a traction integrated over the
     /// current slave area (∂(w J)/∂x, or ∂Aₐ/∂x of a node's tributary area) and of a
     /// curved master is unsymmetric.

@@ -4,7 +4,8 @@
 //! over the whole surface on one pattern and one symbolic analysis (the reference node,
 //! coupled to the whole surface, is numbered last by the ordering: `seatlab-fem`'s
 //! `tests/ordering.rs`). A deformable master keeps its rings of candidates around the
-//! couples met so far (`candidates.rs`'s unit test).
+//! couples met so far (`candidates.rs`'s unit test). The GMRES preconditioner keeps of each
+//! block only the node with the reference node: a node slave's area ring is left out.
 
 mod common;
 use common::two_facet_deck;
@@ -52,5 +53,15 @@ fn a_rigid_master_declares_every_slave_node_before_any_contact() {
                 .any(|g| own.iter().chain(&reference).all(|d| g.contains(d))),
             "slave node {n} is not coupled to the reference node"
         );
+    }
+
+    // The preconditioner keeps each node's block with the reference node, not its
+    // area ring (the other top nodes of its faces).
+    let mut core = Vec::new();
+    assert!(pair.preconditioner_connectivity(&dofs, &mut core));
+    assert_eq!(core.len(), top.len());
+    for (&n, g) in top.iter().zip(&core) {
+        let own: Vec<usize> = dofs.node(n).chain(reference.iter().copied()).collect();
+        assert_eq!(g, &own, "slave node {n}");
     }
 }

@@ -286,6 +286,16 @@ pub trait Contribution: Send {
     /// the factor only). Default: none.
     fn candidate_connectivity(&self, _dofs: &DofMap, _groups: &mut Vec<Vec<usize>>) {}
 
+    /// The part of this term's current and candidate couplings that the GMRES
+    /// preconditioner keeps, if smaller than all of them (`true` when it wrote `groups`).
+    /// GMRES always solves with the whole tangent; its preconditioner, the factor of the
+    /// symmetric part K_s, may drop weak couplings whose fill costs more than they help
+    /// (the contact's area-derivative couplings: a quarter of the 50 k indenter's factor,
+    /// no change in GMRES iterations). Default: all of them (`false`).
+    fn preconditioner_connectivity(&self, _dofs: &DofMap, _groups: &mut Vec<Vec<usize>>) -> bool {
+        false
+    }
+
     /// True if the tangent this term adds is symmetric (false e.g. with friction). Any
     /// unsymmetric contribution makes the solver use an LU factorisation.
     fn is_symmetric(&self) -> bool {

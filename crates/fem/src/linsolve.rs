@@ -42,7 +42,7 @@ mod lu;
 mod reuse;
 
 use crate::params::UnsymmetricSolver;
-use crate::sparse::Pattern;
+use crate::sparse::{Pattern, SubPattern};
 use cholesky::{Kind, Precision, Symmetric};
 use faer::Par;
 use lu::Lu;
@@ -225,14 +225,20 @@ impl DirectSolver {
     /// solves to the relative preconditioned residual `gmres_tol`, with the factor of an
     /// earlier system while [`reuse`] says it pays; a GMRES failure with such an old factor
     /// refactorises and retries, one with a fresh factor falls back to LU.
+    ///
+    /// With `precond` (a part of `pattern`: [`crate::Contribution::preconditioner_connectivity`])
+    /// the factor is that of K_s restricted to it, a preconditioner only: every system is
+    /// then solved by GMRES, a symmetric one too.
     pub fn solve(
         &mut self,
         pattern: &Pattern,
+        precond: Option<&SubPattern>,
         values: &[f64],
         symmetric: bool,
         rhs: &mut [f64],
         gmres_tol: f64,
     ) -> Result<Solved, LinearError> {
+        let symmetric = symmetric && precond.is_none();
         let mut out = Solved {
             kind: Factorisation::Cholesky,
             reused: false,
@@ -245,7 +251,9 @@ impl DirectSolver {
         };
         let gmres = self.unsymmetric == UnsymmetricSolver::Gmres;
         if (symmetric || gmres)
-            && self.preconditioned(pattern, values, symmetric, rhs, gmres_tol, &mut out)?
+            && self.preconditioned(
+                pattern, precond, values, symmetric, rhs, gmres_tol, &mut out,
+            )?
         {
             return Ok(out);
         }
@@ -275,9 +283,11 @@ impl DirectSolver {
     /// is none or [`reuse`] says so. A GMRES failure with an old factor refactorises and
     /// retries, one with a fresh f32 factor refactorises in f64 and retries; returns false
     /// (and `rhs` unchanged) when GMRES failed even with a fresh f64 factor.
+    #[allow(clippy::too_many_arguments)]
     fn preconditioned(
         &mut self,
         pattern: &Pattern,
+        precond: Option<&SubPattern>,
         values: &[f64],
         symmetric: bool,
         rhs: &mut [f64],
@@ -292,7 +302,7 @@ impl DirectSolver {
             } else {
                 FACTOR_PRECISION
             };
-            self.refactor(pattern, values, symmetric, precision, out)?;
+            self.refactor(pattern, precond, values, symmetric, precision, out)?;
         }
         let b = rhs.to_vec();
         let mut iterations = 0;
@@ -343,7 +353,7 @@ impl DirectSolver {
                     } else {
                         return Ok(false);
                     };
-                    self.refactor(pattern, values, symmetric, retry, out)?;
+                    self.refactor(pattern, precond, values, symmetric, retry, out)?;
                     fresh = true;
                 }
             }
@@ -352,9 +362,11 @@ impl DirectSolver {
 
     /// Factorises K (`symmetric`) or K_s = (K + Kᵀ)/2 in `precision` (f64 if the f32 LLᵀ
     /// fails), analysing the pattern first if needed, and starts a new [`Cycle`].
+    /// With `precond`, K_s is factorised on that part of `pattern` only.
     fn refactor(
         &mut self,
         pattern: &Pattern,
+        precond: Option<&SubPattern>,
         values: &[f64],
         symmetric: bool,
         precision: Precision,
@@ -362,8 +374,9 @@ impl DirectSolver {
     ) -> Result<(), LinearError> {
         let t0 = Instant::now();
         let mut analysed = false;
+        let factored = precond.map_or(pattern, |p| &p.pattern);
         if self.sym.is_none() {
-            self.sym = Some(Symmetric::analyse(pattern, self.par).map_err(fatal)?);
+            self.sym = Some(Symmetric::analyse(factored, self.par).map_err(fatal)?);
             analysed = true;
         }
         if !symmetric && self.transpose.len() != pattern.nnz() {
@@ -376,19 +389,19 @@ impl DirectSolver {
         let a: &[f64] = if symmetric {
             values
         } else {
+            let t = &self.transpose;
+            let ks = |p: usize| 0.5 * (values[p] + values[t[p]]);
             self.sym_values.clear();
-            self.sym_values.extend(
-                self.transpose
-                    .iter()
-                    .enumerate()
-                    .map(|(p, &t)| 0.5 * (values[p] + values[t])),
-            );
+            match precond {
+                Some(sub) => self.sym_values.extend(sub.positions.iter().map(|&p| ks(p))),
+                None => self.sym_values.extend((0..values.len()).map(ks)),
+            }
             &self.sym_values
         };
         let sym = self.sym.as_mut().expect("analysed above");
         let t1 = Instant::now();
-        if sym.factor(pattern, a, precision).is_none() {
-            sym.factor(pattern, a, Precision::Double);
+        if sym.factor(factored, a, precision).is_none() {
+            sym.factor(factored, a, Precision::Double);
         }
         out.factorisation += t1.elapsed();
         self.cycle = Cycle::new(FACTOR_COST);

@@ -183,7 +183,14 @@ impl Ctx<'_> {
             .solver
             .get_or_insert_with(|| DirectSolver::new(pattern, unsym));
         let done = solver
-            .solve(pattern, &self.eval.values, sym, &mut x, eta)
+            .solve(
+                pattern,
+                self.sys.precond.as_ref(),
+                &self.eval.values,
+                sym,
+                &mut x,
+                eta,
+            )
             .map_err(|e| fail(e.message, None, e.fatal))?;
         if let Some(t) = done.symbolic {
             self.info.symbolic_factorisations += 1;

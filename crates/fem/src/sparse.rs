@@ -221,6 +221,35 @@ impl BlockMap {
     }
 }
 
+/// A pattern whose entries are all entries of a larger one, with the position in the
+/// larger one of each of its entries (`positions[k]` for entry k), so that values on the
+/// larger pattern can be gathered onto it.
+#[derive(Debug)]
+pub struct SubPattern {
+    pub pattern: Pattern,
+    pub positions: Vec<usize>,
+}
+
+impl SubPattern {
+    /// `sub` as a part of `full`, or `None` if it has an entry `full` lacks or is all of it.
+    pub fn of(full: &Pattern, sub: Pattern) -> Option<SubPattern> {
+        if sub.n != full.n || sub.nnz() >= full.nnz() {
+            return None;
+        }
+        let mut positions = Vec::with_capacity(sub.nnz());
+        for c in 0..sub.n {
+            let mut hint = Hint::default();
+            for &r in &sub.rowidx[sub.colptr[c]..sub.colptr[c + 1]] {
+                positions.push(full.find_near(r, c, &mut hint)?);
+            }
+        }
+        Some(SubPattern {
+            pattern: sub,
+            positions,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -28,7 +28,7 @@ use crate::error::{ElementError, SolveError};
 use crate::moments::NodeMoment;
 use crate::output::ElementResult;
 use crate::params::PressureStiffness;
-use crate::sparse::{BlockMap, PRESCRIBED, Pattern};
+use crate::sparse::{BlockMap, PRESCRIBED, Pattern, SubPattern};
 use nalgebra::{Matrix3, Matrix6};
 use patches::{PATCH_SIZE, Patches};
 use rayon::prelude::*;
@@ -76,6 +76,9 @@ pub struct System<'m> {
     /// First free equation among each node's translations ([`PRESCRIBED`] if none).
     first: Vec<usize>,
     pub pattern: Pattern,
+    /// The preconditioner's part of `pattern`, if the contributions keep less than all of
+    /// it ([`Contribution::preconditioner_connectivity`]).
+    pub precond: Option<SubPattern>,
     /// The element blocks' value positions on `pattern`.
     blocks: BlockMap,
     /// Node groups the contributions declared since the last [`System::constrain`].
@@ -140,6 +143,7 @@ impl<'m> System<'m> {
             eq: Vec::new(),
             first: Vec::new(),
             pattern: Pattern::build(&[], |_| 0..0, 0, std::iter::empty()),
+            precond: None,
             blocks: BlockMap::default(),
             coupled: Vec::new(),
             pressure_stiffness: PressureStiffness::Symmetric,

@@ -6,7 +6,7 @@
 
 use seatlab_fem::linsolve::{DirectSolver, Factorisation, GMRES_MAX_ITERATIONS, GMRES_TOL_MIN};
 use seatlab_fem::params::UnsymmetricSolver;
-use seatlab_fem::sparse::Pattern;
+use seatlab_fem::sparse::{Pattern, SubPattern};
 
 /// A chain of `nodes` three-DOF nodes, each coupled to its neighbour.
 fn chain(nodes: usize) -> Pattern {
@@ -69,7 +69,7 @@ fn gmres_and_lu_solve_an_unsymmetric_system() {
     for mode in [UnsymmetricSolver::Gmres, UnsymmetricSolver::Lu] {
         let mut s = DirectSolver::new(&p, mode);
         let mut x = b.clone();
-        let done = s.solve(&p, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
+        let done = s.solve(&p, None, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
         assert_eq!(done.gmres.is_some(), mode == UnsymmetricSolver::Gmres);
         assert!(!done.lu_fallback && !done.reused);
         let err = error(&x, &xs);
@@ -79,7 +79,7 @@ fn gmres_and_lu_solve_an_unsymmetric_system() {
     let ks: Vec<f64> = (0..p.nnz()).map(|q| 0.5 * (v[q] + v[t[q]])).collect();
     let mut x = rhs(&p, &ks, &xs);
     let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
-    let done = s.solve(&p, &ks, true, &mut x, GMRES_TOL_MIN).unwrap();
+    let done = s.solve(&p, None, &ks, true, &mut x, GMRES_TOL_MIN).unwrap();
     assert_eq!(done.kind, Factorisation::Cholesky);
     let err = error(&x, &xs);
     assert!(err < 1e-11, "K_s: error {err}");
@@ -98,10 +98,10 @@ fn an_old_factor_preconditions_a_changed_system_to_the_requested_tolerance() {
     for tol in [1e-6, 1e-10] {
         let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
         let mut x = rhs(&p, &first, &xs);
-        let fresh = s.solve(&p, &first, false, &mut x, tol).unwrap();
+        let fresh = s.solve(&p, None, &first, false, &mut x, tol).unwrap();
         assert!(!fresh.reused);
         let mut x = rhs(&p, &second, &xs);
-        let done = s.solve(&p, &second, false, &mut x, tol).unwrap();
+        let done = s.solve(&p, None, &second, false, &mut x, tol).unwrap();
         assert!(done.reused && !done.lu_fallback, "{done:?}");
         let (k0, k1) = (fresh.gmres.unwrap(), done.gmres.unwrap());
         assert!(k1 > k0, "an old factor costs iterations: {k1} vs {k0}");
@@ -116,7 +116,7 @@ fn an_old_factor_preconditions_a_changed_system_to_the_requested_tolerance() {
     for scale in [1.0, 1.3] {
         let k: Vec<f64> = values(&p, |i| if i % 2 == 0 { 6.0 * scale } else { 6.0 }, 0.0);
         let mut x = rhs(&p, &k, &xs);
-        let done = s.solve(&p, &k, true, &mut x, 1e-10).unwrap();
+        let done = s.solve(&p, None, &k, true, &mut x, 1e-10).unwrap();
         assert!(
             !done.reused && !done.single && done.gmres.is_none(),
             "{done:?}"
@@ -145,9 +145,9 @@ fn a_failed_solve_with_an_old_factor_refactorises_and_retries() {
     }
     let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
     let mut x = rhs(&p, &first, &xs);
-    s.solve(&p, &first, false, &mut x, 1e-10).unwrap();
+    s.solve(&p, None, &first, false, &mut x, 1e-10).unwrap();
     let mut x = rhs(&p, &second, &xs);
-    let done = s.solve(&p, &second, false, &mut x, 1e-10).unwrap();
+    let done = s.solve(&p, None, &second, false, &mut x, 1e-10).unwrap();
     assert!(!done.reused && !done.lu_fallback, "{done:?}");
     assert!(
         done.gmres.unwrap() > GMRES_MAX_ITERATIONS,
@@ -166,7 +166,7 @@ fn an_indefinite_k_s_falls_back_from_the_single_precision_factor_to_lblt() {
     let xs = exact(p.n);
     let mut x = rhs(&p, &v, &xs);
     let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
-    let done = s.solve(&p, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
+    let done = s.solve(&p, None, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
     assert_eq!(done.kind, Factorisation::Lblt);
     assert!(!done.single && !done.lu_fallback, "{done:?}");
     let err = error(&x, &xs);
@@ -183,7 +183,7 @@ fn the_single_precision_factor_is_used_and_gives_way_to_f64_when_it_fails() {
     let xs = exact(p.n);
     let mut x = rhs(&p, &v, &xs);
     let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
-    let done = s.solve(&p, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
+    let done = s.solve(&p, None, &v, false, &mut x, GMRES_TOL_MIN).unwrap();
     assert!(done.single && done.gmres.unwrap() > 0, "{done:?}");
     let err = error(&x, &xs);
     assert!(err < 1e-11, "f32 factor: error {err}");
@@ -191,9 +191,49 @@ fn the_single_precision_factor_is_used_and_gives_way_to_f64_when_it_fails() {
     let huge: Vec<f64> = xs.iter().map(|a| a * 1e40).collect();
     let mut x = rhs(&p, &tiny, &huge);
     let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
-    let done = s.solve(&p, &tiny, false, &mut x, 1e-10).unwrap();
+    let done = s.solve(&p, None, &tiny, false, &mut x, 1e-10).unwrap();
     assert_eq!(done.kind, Factorisation::Cholesky);
     assert!(!done.single && !done.lu_fallback, "{done:?}");
     let err = error(&x, &huge);
     assert!(err < 1e-9, "f64 after the f32 overflow: error {err}");
+}
+
+/// A preconditioner on part of the pattern (`SubPattern`: a chain of 40 nodes, each also
+/// coupled to the node two along, whose factor keeps only the nearest-neighbour blocks):
+/// GMRES still solves the whole system to x* — the unsymmetric one and a symmetric one,
+/// which then goes through GMRES too, since the factor is no longer of K.
+#[test]
+fn a_preconditioner_on_part_of_the_pattern_still_solves_the_whole_system() {
+    let nodes = 40;
+    let eq: Vec<usize> = (0..3 * nodes).collect();
+    let groups: Vec<Vec<usize>> = (0..nodes - 2).map(|a| vec![a, a + 1, a + 2]).collect();
+    let p = Pattern::build(
+        &eq,
+        |n| 3 * n..3 * n + 3,
+        nodes,
+        groups.iter().map(|g| &g[..]),
+    );
+    let sub = SubPattern::of(&p, chain(nodes)).expect("the chain is part of the wider band");
+    assert!(sub.pattern.nnz() < p.nnz());
+    for (k, &q) in sub.positions.iter().enumerate() {
+        let col = sub.pattern.colptr.partition_point(|&s| s <= k) - 1;
+        assert_eq!(p.find(sub.pattern.rowidx[k], col), Some(q));
+    }
+    assert!(
+        SubPattern::of(&chain(nodes), p.clone()).is_none(),
+        "not a part"
+    );
+    let xs = exact(p.n);
+    for skew in [0.3, 0.0] {
+        let v = values(&p, |_| 6.0, skew);
+        let mut x = rhs(&p, &v, &xs);
+        let mut s = DirectSolver::new(&p, UnsymmetricSolver::Gmres);
+        let done = s
+            .solve(&p, Some(&sub), &v, skew == 0.0, &mut x, GMRES_TOL_MIN)
+            .unwrap();
+        assert!(done.gmres.is_some_and(|it| it > 1), "{:?}", done.gmres);
+        assert!(!done.lu_fallback);
+        let err = error(&x, &xs);
+        assert!(err < 1e-10, "skew {skew}: error {err}");
+    }
 }

@@ -56,6 +56,22 @@ impl ContactPair {
         g
     }
 
+    /// The preconditioner's part of [`ContactPair::coupling_group`]: the owner's own slave
+    /// nodes with the master side, without the other nodes of a node slave's area ring
+    /// (the area derivative's couplings, ∂A/∂x: weak, and on a surface they couple each
+    /// node to its 5 × 5 neighbourhood — a quarter of the 50 k indenter's factor).
+    pub(crate) fn core_group(&self, dofs: &DofMap, sf: usize, mf: usize) -> Vec<usize> {
+        let mut g: Vec<usize> = Vec::new();
+        for &n in self.slave_nodes(sf) {
+            g.extend(dofs.node(n));
+        }
+        match &self.master {
+            MasterSide::Facets(f) => f[mf].nodes().iter().for_each(|&n| g.extend(dofs.node(n))),
+            MasterSide::Rigid { ref_node, .. } => g.extend(dofs.node(*ref_node)),
+        }
+        g
+    }
+
     /// Slave nodes coupled to point owner `owner`: its own, and for a node slave with
     /// current areas the nodes of its facets.
     pub(crate) fn coupled_nodes(&self, owner: usize) -> Vec<usize> {

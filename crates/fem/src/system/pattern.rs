@@ -5,7 +5,7 @@
 use super::System;
 use crate::contribution::Contribution;
 use crate::dofs::DofMap;
-use crate::sparse::{BlockMap, PRESCRIBED, Pattern};
+use crate::sparse::{BlockMap, PRESCRIBED, Pattern, SubPattern};
 
 impl System<'_> {
     /// Called when a contribution's connectivity changed: rebuilds the sparsity pattern if
@@ -29,7 +29,7 @@ impl System<'_> {
     pub(super) fn node_groups(
         &self,
         contribs: &[Box<dyn Contribution>],
-        list: impl Fn(&dyn Contribution, &DofMap, &mut Vec<Vec<usize>>),
+        mut list: impl FnMut(&dyn Contribution, &DofMap, &mut Vec<Vec<usize>>),
     ) -> Vec<Vec<usize>> {
         let mut groups = Vec::new();
         for c in contribs {
@@ -81,11 +81,42 @@ impl System<'_> {
         );
         let changed = pattern != self.pattern;
         if changed || renumbered {
+            self.precond = self.preconditioner_pattern(&pattern, contribs);
             self.pattern = pattern;
             let lists: Vec<&[usize]> = self.model.elements.iter().map(|e| &e.nodes[..]).collect();
             self.blocks = BlockMap::build(&self.pattern, &self.first, &lists);
             self.generation += 1;
         }
         changed
+    }
+
+    /// The part of `pattern` the preconditioner keeps: the elements' blocks and each
+    /// contribution's [`Contribution::preconditioner_connectivity`] (all its current and
+    /// candidate couplings where it gives none); `None` if that is all of `pattern`.
+    fn preconditioner_pattern(
+        &self,
+        pattern: &Pattern,
+        contribs: &[Box<dyn Contribution>],
+    ) -> Option<SubPattern> {
+        let mut reduced = false;
+        let groups = self.node_groups(contribs, |c, d, g| {
+            if c.preconditioner_connectivity(d, g) {
+                reduced = true;
+            } else {
+                c.connectivity(d, g);
+                c.candidate_connectivity(d, g);
+            }
+        });
+        if !reduced {
+            return None;
+        }
+        let elems = self.model.elements.iter().map(|e| &e.nodes[..]);
+        let sub = Pattern::build(
+            &self.eq,
+            |n| self.dofs.node(n),
+            self.dofs.num_nodes(),
+            elems.chain(groups.iter().map(|g| &g[..])),
+        );
+        SubPattern::of(pattern, sub)
     }
 }
