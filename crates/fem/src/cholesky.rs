@@ -353,22 +353,36 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     if nv <= 1 || adjncy.is_empty() {
         return Ok(kept.to_vec());
     }
+    let perm = metis_node_nd(&mut xadj, &mut adjncy, Some(&mut vwgt))?;
+    Ok(perm.iter().map(|&v| kept[v as usize]).collect())
+}
+
+/// `METIS_NodeND` of the graph (`xadj`, `adjncy`) with vertex weights `vwgt` (unit weights
+/// if `None`), one call at a time ([`METIS`]): the permutation, row i of the permuted
+/// matrix being row perm[i] of the original.
+pub fn metis_node_nd(
+    xadj: &mut [metis_sys::idx_t],
+    adjncy: &mut [metis_sys::idx_t],
+    vwgt: Option<&mut [metis_sys::idx_t]>,
+) -> Result<Vec<metis_sys::idx_t>, String> {
+    let nv = xadj.len() - 1;
     let mut nvtxs = nv as metis_sys::idx_t;
     let mut perm = vec![0 as metis_sys::idx_t; nv];
     let mut iperm = vec![0 as metis_sys::idx_t; nv];
     let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
+    let vwgt = vwgt.map_or(std::ptr::null_mut(), |w| w.as_mut_ptr());
     let _alone = METIS
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
     // SAFETY: the arrays have the sizes METIS_NodeND documents (xadj nv+1, adjncy
-    // xadj[nv], perm/iperm/vwgt nv, options METIS_NOPTIONS).
+    // xadj[nv], perm/iperm nv, vwgt nv or null for unit weights, options METIS_NOPTIONS).
     let status = unsafe {
         metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
         metis_sys::METIS_NodeND(
             &mut nvtxs,
             xadj.as_mut_ptr(),
             adjncy.as_mut_ptr(),
-            vwgt.as_mut_ptr(),
+            vwgt,
             options.as_mut_ptr(),
             perm.as_mut_ptr(),
             iperm.as_mut_ptr(),
@@ -377,6 +391,5 @@ fn metis_order(p: &Pattern, kept: &[usize], dense: &[bool]) -> Result<Vec<usize>
     if status != metis_sys::rstatus_et_METIS_OK {
         return Err(format!("METIS_NodeND failed with status {status}"));
     }
-    // METIS: row i of the permuted matrix is row perm[i] of the original.
-    Ok(perm.iter().map(|&v| kept[v as usize]).collect())
+    Ok(perm)
 }

@@ -15,7 +15,7 @@ use sparse::{PRESCRIBED, Pattern};
 #[path = "../src/cholesky.rs"]
 mod cholesky;
 
-use cholesky::{nested_dissection, symbolic_ref};
+use cholesky::{metis_node_nd, nested_dissection, symbolic_ref};
 use faer::Side;
 use faer::perm::PermRef;
 use faer::sparse::linalg::SupernodalThreshold;
@@ -23,34 +23,47 @@ use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
 };
 
+/// The node lists of an nx × ny × nz block of 8-node hexes, node (i, j, k) = i + (nx+1)(j +
+/// (ny+1)k).
+fn hexes(nx: usize, ny: usize, nz: usize) -> Vec<Vec<usize>> {
+    let node = |i: usize, j: usize, k: usize| i + (nx + 1) * (j + (ny + 1) * k);
+    let corners = [
+        (0, 0, 0),
+        (1, 0, 0),
+        (1, 1, 0),
+        (0, 1, 0),
+        (0, 0, 1),
+        (1, 0, 1),
+        (1, 1, 1),
+        (0, 1, 1),
+    ];
+    let mut elems = Vec::with_capacity(nx * ny * nz);
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                elems.push(
+                    corners
+                        .iter()
+                        .map(|&(a, b, c)| node(i + a, j + b, k + c))
+                        .collect(),
+                );
+            }
+        }
+    }
+    elems
+}
+
 /// An nx × ny × nz block of 8-node hexes (3 equations per node, the face k = 0
 /// prescribed) and one hub node (the last, 3 equations) coupled to the top-face nodes
 /// `hub_to` selects (by their index on the face).
 fn block_with_hub(nx: usize, ny: usize, nz: usize, hub_to: impl Fn(usize) -> bool) -> Pattern {
-    let node = |i: usize, j: usize, k: usize| i + (nx + 1) * (j + (ny + 1) * k);
     let solid = (nx + 1) * (ny + 1) * (nz + 1);
     let face = (nx + 1) * (ny + 1);
     let mut eq = vec![PRESCRIBED; 3 * (solid + 1)];
     for (next, e) in eq.iter_mut().skip(3 * face).enumerate() {
         *e = next;
     }
-    let mut groups: Vec<Vec<usize>> = Vec::new();
-    for k in 0..nz {
-        for j in 0..ny {
-            for i in 0..nx {
-                groups.push(vec![
-                    node(i, j, k),
-                    node(i + 1, j, k),
-                    node(i + 1, j + 1, k),
-                    node(i, j + 1, k),
-                    node(i, j, k + 1),
-                    node(i + 1, j, k + 1),
-                    node(i + 1, j + 1, k + 1),
-                    node(i, j + 1, k + 1),
-                ]);
-            }
-        }
-    }
+    let mut groups = hexes(nx, ny, nz);
     groups.extend(
         (0..face)
             .filter(|&f| hub_to(f))
@@ -121,27 +134,11 @@ fn a_dense_hub_is_numbered_last_and_adds_only_its_rows() {
 /// METIS_NodeND's unweighted order of `p`'s node graph (no dense vertices in the tests
 /// below), expanded to equations: the order before the vertex weights.
 fn unweighted_order(p: &Pattern) -> Vec<usize> {
-    let nv = p.node_eqs.len();
     let mut xadj: Vec<metis_sys::idx_t> = p.node_xadj.iter().map(|&x| x as _).collect();
     let mut adjncy: Vec<metis_sys::idx_t> = p.node_adjncy.iter().map(|&x| x as _).collect();
-    let mut nvtxs = nv as metis_sys::idx_t;
-    let (mut perm, mut iperm) = (vec![0; nv], vec![0; nv]);
-    let mut options = [0; metis_sys::METIS_NOPTIONS as usize];
-    // SAFETY: the arrays have the sizes METIS_NodeND documents; null vwgt: unit weights.
-    let status = unsafe {
-        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
-        metis_sys::METIS_NodeND(
-            &mut nvtxs,
-            xadj.as_mut_ptr(),
-            adjncy.as_mut_ptr(),
-            std::ptr::null_mut(),
-            options.as_mut_ptr(),
-            perm.as_mut_ptr(),
-            iperm.as_mut_ptr(),
-        )
-    };
-    assert_eq!(status, metis_sys::rstatus_et_METIS_OK);
-    perm.iter()
+    metis_node_nd(&mut xadj, &mut adjncy, None)
+        .expect("METIS")
+        .iter()
         .flat_map(|&v| p.node_eqs[v as usize].clone())
         .collect()
 }
@@ -168,28 +165,7 @@ fn slab(nx: usize, ny: usize, nz: usize) -> Pattern {
             }
         }
     }
-    let mut groups: Vec<Vec<usize>> = Vec::new();
-    for k in 0..nz {
-        for j in 0..ny {
-            for i in 0..nx {
-                groups.push(
-                    [
-                        (0, 0, 0),
-                        (1, 0, 0),
-                        (1, 1, 0),
-                        (0, 1, 0),
-                        (0, 0, 1),
-                        (1, 0, 1),
-                        (1, 1, 1),
-                        (0, 1, 1),
-                    ]
-                    .iter()
-                    .map(|&(a, b, c)| node(i + a, j + b, k + c))
-                    .collect(),
-                );
-            }
-        }
-    }
+    let groups = hexes(nx, ny, nz);
     Pattern::build(
         &eq,
         |n| 3 * n..3 * n + 3,
