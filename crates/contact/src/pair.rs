@@ -13,12 +13,15 @@
 //! of paired points, with c ramped linearly to zero over the step (as Abaqus
 //! `*CONTACT CONTROLS, STABILIZE` does), so the step's end state is unaffected.
 //!
-//! The parts: `points` (coordinates, the closest-facet search and the data each point
-//! hands the kernel) and `nodal` (nodal projections of point quantities, the
-//! stabilisation's ratio control).
+//! The parts: `couplings` (the DOF groups the points couple, for the sparsity pattern and
+//! the preconditioner), `search` (current coordinates and the closest-facet search),
+//! `points` (the data each point hands the kernel and the block it returns) and `nodal`
+//! (nodal projections of point quantities, the stabilisation's ratio control).
 
+mod couplings;
 mod nodal;
 mod points;
+mod search;
 
 use crate::law::{LawParams, Status};
 use crate::node_area::NodeAreas;

@@ -6,7 +6,11 @@
 //! - Unsymmetric tangent (friction, the area derivative of the contact traction, the full
 //!   pressure load stiffness), by default ([`UnsymmetricSolver::Gmres`]): restarted GMRES
 //!   ([`gmres`]) on K, left-preconditioned with the factor of its symmetric part
-//!   K_s = (K + Kᵀ)/2 on the same METIS/Cholesky structure, to
+//!   K_s = (K + Kᵀ)/2 on the same METIS/Cholesky structure — or, when a contribution
+//!   leaves some of its couplings out of the preconditioner
+//!   ([`crate::Contribution::preconditioner_connectivity`], e.g. the node-area rings of
+//!   contact), of K_s gathered onto that sub-pattern ([`SubPattern`]; every system then goes
+//!   through GMRES, symmetric or not) — to
 //!   ‖K_s⁻¹(b − K x)‖ ≤ η ‖K_s⁻¹ b‖ (≈ the relative forward error; η chosen by the
 //!   Newton loop, see [`forcing_term`]):
 //!   the route `shared/reference/sparse-solvers.md` recommends (the METIS Cholesky costs a
