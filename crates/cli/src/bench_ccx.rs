@@ -243,7 +243,7 @@ fn run_ccx(ccx: &Path, dir: &Path) -> anyhow::Result<(Side, Option<f64>)> {
         threads: 2,
         limit: None,
     };
-    let CcxRun { wall_s, log, .. } = launch_ccx(ccx, dir, "block", how)?;
+    let CcxRun { wall_s, log, .. } = launch_ccx(ccx, dir, "block", how)?.or_failure()?;
     let reported = log
         .lines()
         .find_map(|l| l.trim().strip_prefix("Total CalculiX Time:"))

@@ -10,7 +10,9 @@
 //!   told (`shared/reference/calculix-facts.md`); wall time from spawn to exit, peak memory
 //!   from `/usr/bin/time -v` when present; increments and iterations from `job.sta`. With
 //!   `--ccx-time-limit` a run that has not finished is killed at the limit; the report then
-//!   gives the step time ccx had reached and the ratio as a bound.
+//!   gives the step time ccx had reached and the ratio as a bound. A ccx run that ends itself
+//!   with an error (e.g. "increment size smaller than minimum") is reported as such, with the
+//!   step time it had reached and its message: no ratio, and seatlab's side is kept.
 //!
 //! Both report the z reaction of the first rigid body's reference node (the deck must
 //! `*NODE PRINT` it for ccx), Newton iterations per increment and the time ratio. The
@@ -25,7 +27,7 @@ use seatlab_fem::params::UnsymmetricSolver;
 use seatlab_fem::{Frame, Observer, SolveInfo, SolverParams};
 use seatlab_io::ccx::{DatKind, parse_dat};
 
-use super::ccx_run::{CcxLaunch, launch_ccx, parse_sta, parse_time_v};
+use super::ccx_run::{CcxEnd, CcxLaunch, launch_ccx, parse_sta, parse_time_v};
 
 /// Arguments of `seatlab bench contact`.
 #[derive(clap::Args)]
@@ -192,7 +194,7 @@ fn run_seatlab(deck: &Path, params: &SolverParams) -> anyhow::Result<(Side, i64,
     Ok((side, label, info))
 }
 
-fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side, bool)> {
+fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side, CcxEnd)> {
     std::fs::create_dir_all(dir)?;
     let text = std::fs::read_to_string(&a.deck)
         .with_context(|| format!("cannot read {}", a.deck.display()))?;
@@ -211,8 +213,8 @@ fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side,
     // A run killed at the limit may have been killed while writing its last block.
     let blocks = match parse_dat(&dat_text, &dat) {
         Ok(b) => b,
-        Err(e) if run.stopped => {
-            eprintln!("warning: {e} (ccx was killed at the limit); its forces are not compared");
+        Err(e) if run.end != CcxEnd::Finished => {
+            eprintln!("warning: {e} (ccx did not finish); its forces are not compared");
             Vec::new()
         }
         Err(e) => return Err(e.into()),
@@ -225,7 +227,7 @@ fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side,
             Some((b.time, row.1[2]))
         })
         .collect();
-    if rf3.is_empty() && !run.stopped {
+    if rf3.is_empty() && run.end == CcxEnd::Finished {
         anyhow::bail!(
             "{}: no force row of reference node {ref_label} (*NODE PRINT it)",
             dat.display()
@@ -241,7 +243,7 @@ fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side,
             .ok()
             .and_then(|t| parse_time_v(&t)),
     };
-    Ok((side, run.stopped))
+    Ok((side, run.end))
 }
 
 /// seatlab's own split of the solve: assembly (contact search and evaluation included),
@@ -290,21 +292,23 @@ pub fn run(a: ContactArgs) -> anyhow::Result<()> {
     }
     let tmp = std::env::temp_dir().join(format!("seatlab-bench-contact-{}", std::process::id()));
     let dir = a.keep.clone().unwrap_or_else(|| tmp.clone());
-    let (theirs, stopped) = run_ccx(&a, &dir, label)?;
+    let (theirs, end) = run_ccx(&a, &dir, label)?;
     println!("{}", theirs.line("ccx:"));
-    if stopped {
-        println!(
-            "  ccx stopped at the time limit ({:.0} s) at time {} of {}: ratio seatlab/ccx wall time < {:.3}",
+    let ratio = ours.wall_s / theirs.wall_s;
+    match end {
+        CcxEnd::Finished => println!("  ratio seatlab/ccx wall time {ratio:.3}"),
+        CcxEnd::Stopped => println!(
+            "  ccx stopped at the time limit ({:.0} s) at time {} of {}: ratio seatlab/ccx wall time < {ratio:.3}",
             theirs.wall_s,
             theirs.last().0,
             ours.last().0,
-            ours.wall_s / theirs.wall_s
-        );
-    } else {
-        println!(
-            "  ratio seatlab/ccx wall time {:.3}",
-            ours.wall_s / theirs.wall_s
-        );
+        ),
+        CcxEnd::Failed(why) => println!(
+            "  ccx failed by itself after {:.0} s at time {} of {} {why}\n  no ratio: ccx gave no answer past that time (seatlab's whole run took {ratio:.3} × ccx's time to the failure)",
+            theirs.wall_s,
+            theirs.last().0,
+            ours.last().0,
+        ),
     }
     println!("{}", compare(&ours, &theirs));
     if a.keep.is_none() {

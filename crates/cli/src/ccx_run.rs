@@ -6,7 +6,10 @@
 //! (`verification/ccx/contact/README.md`), and a benchmark that waits forever measures
 //! nothing. At the limit the whole process group (`/usr/bin/time` and ccx) is killed and
 //! the run is reported as stopped, with the step time ccx had reached, so that the caller
-//! can quote a bound instead of a ratio.
+//! can quote a bound instead of a ratio. A run that ccx ends itself with an `*ERROR` (on a
+//! contact deck: "increment size smaller than minimum" when it cannot converge the first
+//! touch) is reported as failed, with ccx's message: for a benchmark that is an outcome,
+//! and the caller decides whether it needs ccx's answer ([`CcxRun::or_failure`]).
 
 use std::os::unix::process::CommandExt;
 use std::path::Path;
@@ -25,17 +28,39 @@ pub struct CcxLaunch {
     pub limit: Option<Duration>,
 }
 
-/// A ccx run: wall time from spawn to exit (or to the kill) and its log (`dir/ccx.log`).
+/// How a ccx run ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CcxEnd {
+    /// ccx exited normally.
+    Finished,
+    /// Killed at [`CcxLaunch::limit`].
+    Stopped,
+    /// ccx ended itself with a non-zero exit or an `*ERROR` in its log: its exit status,
+    /// the run directory and ccx's message.
+    Failed(String),
+}
+
+/// A ccx run: wall time from spawn to exit (or to the kill), its log (`dir/ccx.log`) and how
+/// it ended.
 pub struct CcxRun {
     pub wall_s: f64,
     pub log: String,
-    /// True when the run was killed at [`CcxLaunch::limit`].
-    pub stopped: bool,
+    pub end: CcxEnd,
+}
+
+impl CcxRun {
+    /// The run, or its failure as an error (for callers that need ccx's answer).
+    pub fn or_failure(self) -> anyhow::Result<Self> {
+        match &self.end {
+            CcxEnd::Failed(why) => bail!("ccx failed {why}"),
+            _ => Ok(self),
+        }
+    }
 }
 
 /// Runs `ccx -i <job>` in `dir`, under `/usr/bin/time -v` when present (peak memory in
-/// `dir/time.txt`, see [`parse_time_v`]); a non-zero exit or an `*ERROR` in the log is an
-/// error quoting the message, a run killed at the limit is not.
+/// `dir/time.txt`, see [`parse_time_v`]). A run that cannot be started is an error; how a
+/// started run ended is in [`CcxRun::end`].
 pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::Result<CcxRun> {
     let time_v = Path::new("/usr/bin/time");
     // Absolute: the child runs in `dir`, where a relative `dir/time.txt` would not exist.
@@ -85,29 +110,29 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let log = std::fs::read_to_string(dir.join("ccx.log"))?;
-    if !stopped && (!status.is_some_and(|s| s.success()) || log.contains("*ERROR")) {
+    let end = if stopped {
+        CcxEnd::Stopped
+    } else if !status.is_some_and(|s| s.success()) || log.contains("*ERROR") {
         let err: Vec<&str> = log
             .lines()
             .skip_while(|l| !l.contains("*ERROR"))
             .take(4)
             .collect();
-        bail!(
-            "ccx failed ({}) in {}: {}",
+        CcxEnd::Failed(format!(
+            "({}) in {}: {}",
             status.map_or("killed".into(), |s| s.to_string()),
             dir.display(),
             if err.is_empty() {
                 let lines: Vec<&str> = log.lines().collect();
                 lines[lines.len().saturating_sub(10)..].join("\n")
             } else {
-                err.join("\n")
+                err.join("\n").trim().to_string()
             }
-        );
-    }
-    Ok(CcxRun {
-        wall_s,
-        log,
-        stopped,
-    })
+        ))
+    } else {
+        CcxEnd::Finished
+    };
+    Ok(CcxRun { wall_s, log, end })
 }
 
 /// The converged increments of a ccx `.sta` file: data rows are
@@ -180,7 +205,7 @@ mod tests {
             limit: Some(Duration::from_millis(500)),
         };
         let run = launch_ccx(&script, &dir, "job", how).unwrap();
-        assert!(run.stopped);
+        assert_eq!(run.end, CcxEnd::Stopped);
         assert!(run.wall_s < 10.0, "killed at the limit, not after sleep 30");
         let pid = std::fs::read_to_string(dir.join("pid")).unwrap();
         let status = format!("/proc/{}/status", pid.trim());
@@ -195,6 +220,36 @@ mod tests {
             std::thread::sleep(Duration::from_millis(50));
         }
         assert!(!alive(), "the stand-in for ccx survived the kill");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    /// A run that ccx ends itself with an `*ERROR` (here a script printing the message ccx
+    /// prints when it cannot converge an increment, with ccx's exit status) is reported as
+    /// failed with that message, and is an error only for a caller that asks for one.
+    #[test]
+    fn a_run_that_fails_by_itself_is_reported_with_its_message() {
+        let dir = std::env::temp_dir().join(format!("seatlab-ccx-fail-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let script = dir.join("fake-ccx");
+        let body = "#!/bin/sh\necho ' STEP 1'\necho ' *ERROR: increment size smaller than minimum'\necho ' best solution and residuals are in the frd file'\nexit 201\n";
+        std::fs::write(&script, body).unwrap();
+        std::fs::set_permissions(&script, std::os::unix::fs::PermissionsExt::from_mode(0o755))
+            .unwrap();
+        let how = CcxLaunch {
+            threads: 1,
+            limit: None,
+        };
+        let run = launch_ccx(&script, &dir, "job", how).unwrap();
+        let CcxEnd::Failed(why) = &run.end else {
+            panic!("reported as {:?}", run.end);
+        };
+        assert!(why.contains("201"), "{why}");
+        assert!(why.contains("increment size smaller than minimum"), "{why}");
+        let err = run
+            .or_failure()
+            .err()
+            .expect("a failed run is an error on request");
+        assert!(err.to_string().contains("smaller than minimum"), "{err}");
         std::fs::remove_dir_all(&dir).ok();
     }
 }
