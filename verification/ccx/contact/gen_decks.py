@@ -248,14 +248,14 @@ def indenter_bottom(z0):
     return f
 
 
-def indenter_c1(depth, k=4, uniform=None):
+def indenter_c1(depth, k=4, uniform=None, kind="SURFACE TO SURFACE"):
     """Quarter cushion 200 x 200 x 80 graded around the ischial sphere: 40 / k mm cells on
     x in [15, 95], y in [0, 40] (the sphere's contact patch; a node at its lowest point
     (55, 0)), growing by 1.25 to at most 12.5 mm elsewhere; nz = max(4, ceil(3k/4)) layers,
     each 1.15 times thinner than the one below.
     The form: 2.5 mm facets over the sphere (x in [5, 105], y in [0, 50]), up to 10 mm
     elsewhere, covering [0, 215]^2 (no form edge over the cushion). uniform = (N, NZ): a
-    uniform N x N x NZ cushion instead (benchmark sizes)."""
+    uniform N x N x NZ cushion instead (benchmark sizes); kind: the contact pair's TYPE."""
     h = 40.0 / k
     xs = graded(0.0, 200.0, 15.0, 95.0, h, 12.5)
     ys = graded(0.0, 200.0, 0.0, 40.0, h, 12.5)
@@ -286,7 +286,7 @@ def indenter_c1(depth, k=4, uniform=None):
     ref = 1000 * math.ceil((form_label + len(form[0])) / 1000) + 1
     # K = 0.1 MPa/mm, stick slope 0.01 (as the CI deck); K = 0.02 was tried: ccx's force
     # then fell 10 % below seatlab's (README.md).
-    c = contact(0.2, 0.1, 0.01)
+    c = contact(0.2, 0.1, 0.01, kind)
     steps = lambda ref: [step("0.02, 1.0, 1e-05, 0.05", -depth, OUT, ref)]
     return deck(f"buttock indenter quarter model: 200x200x80 (of 400x400x80) ID12 cushion, k {k}, mu 0.2, depth {depth}",
                 (nodes, elems, top_elems, sets), form, (0.0, 0.0, z0), steps(ref), c, foam=ID12 + FOAM[4:],
@@ -332,16 +332,18 @@ if __name__ == "__main__":
     #   (benchmark sizes: N = 57, NZ = 4 gives about 52 k DOF);
     # python3 gen_decks.py c1 48.0 K OUT: the C1 indenter of the mesh study (README.md) with
     #   mesh level K (cells 40 / K mm under the ischial sphere), or `c1 48.0 N NZ OUT` with a
-    #   uniform N x N x NZ cushion.
+    #   uniform N x N x NZ cushion; `c1-nts …` the same with node-to-surface contact (the 300 k
+    #   benchmark deck ccx can solve: on the 10 mm facets at N = 140 it stops at the first touch).
     # python3 gen_decks.py facets DECK: the largest angle between adjacent form facets.
     if sys.argv[1] == "facets":
         ang, mid = facet_angle(sys.argv[2])
         print(f"{sys.argv[2]}: largest angle between adjacent form facet normals {ang:.2f} deg "
               f"at the edge midpoint ({mid[0]:.2f}, {mid[1]:.2f}, {mid[2]:.2f})")
-    elif sys.argv[1] == "c1":
+    elif sys.argv[1] in ("c1", "c1-nts"):
         depth, rest = float(sys.argv[2]), sys.argv[3:]
-        text = (indenter_c1(depth, uniform=(int(rest[0]), int(rest[1]))) if len(rest) > 2
-                else indenter_c1(depth, int(rest[0])))
+        kind = "NODE TO SURFACE" if sys.argv[1] == "c1-nts" else "SURFACE TO SURFACE"
+        text = (indenter_c1(depth, uniform=(int(rest[0]), int(rest[1])), kind=kind) if len(rest) > 2
+                else indenter_c1(depth, int(rest[0]), kind=kind))
         open(rest[-1], "w").write(text)
     elif len(sys.argv) > 4:
         open(sys.argv[4], "w").write(indenter(float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])))
