@@ -118,21 +118,31 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
             .skip_while(|l| !l.contains("*ERROR"))
             .take(4)
             .collect();
+        let said = if err.is_empty() {
+            let lines: Vec<&str> = log.lines().collect();
+            one_line(&lines[lines.len().saturating_sub(10)..])
+        } else {
+            one_line(&err)
+        };
         CcxEnd::Failed(format!(
-            "({}) in {}: {}",
+            "({}) in {}: {said}",
             status.map_or("killed".into(), |s| s.to_string()),
             dir.display(),
-            if err.is_empty() {
-                let lines: Vec<&str> = log.lines().collect();
-                lines[lines.len().saturating_sub(10)..].join("\n")
-            } else {
-                err.join("\n").trim().to_string()
-            }
         ))
     } else {
         CcxEnd::Finished
     };
     Ok(CcxRun { wall_s, log, end })
+}
+
+/// ccx's message lines as one line of a report: trimmed, blank ones dropped, joined by "; ".
+fn one_line(lines: &[&str]) -> String {
+    let kept: Vec<&str> = lines
+        .iter()
+        .map(|l| l.trim())
+        .filter(|l| !l.is_empty())
+        .collect();
+    kept.join("; ")
 }
 
 /// The converged increments of a ccx `.sta` file: data rows are
@@ -245,6 +255,10 @@ mod tests {
         };
         assert!(why.contains("201"), "{why}");
         assert!(why.contains("increment size smaller than minimum"), "{why}");
+        assert!(
+            why.contains("minimum; best solution"),
+            "ccx's two lines as one report line: {why}"
+        );
         let err = run
             .or_failure()
             .err()
