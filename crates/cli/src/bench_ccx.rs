@@ -27,7 +27,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use super::ccx_run::{CcxLaunch, CcxRun, Sta, launch_ccx, parse_sta, parse_time_v};
+use super::ccx_run::{CcxLaunch, CcxRun, Sta, launch_ccx, parse_sta};
 use anyhow::{Context, bail};
 use seatlab_fem::{Frame, Observer, SolveInfo, SolverParams};
 use seatlab_io::ccx::{DatKind, parse_dat};
@@ -243,7 +243,12 @@ fn run_ccx(ccx: &Path, dir: &Path) -> anyhow::Result<(Side, Option<f64>)> {
         threads: 2,
         limit: None,
     };
-    let CcxRun { wall_s, log, .. } = launch_ccx(ccx, dir, "block", how)?.or_failure()?;
+    let CcxRun {
+        wall_s,
+        log,
+        peak_mib: peak_memory_mib,
+        ..
+    } = launch_ccx(ccx, dir, "block", how)?.or_failure()?;
     let reported = log
         .lines()
         .find_map(|l| l.trim().strip_prefix("Total CalculiX Time:"))
@@ -267,9 +272,6 @@ fn run_ccx(ccx: &Path, dir: &Path) -> anyhow::Result<(Side, Option<f64>)> {
         iterations,
         ..
     } = parse_sta(&std::fs::read_to_string(dir.join("block.sta"))?);
-    let peak_memory_mib = std::fs::read_to_string(dir.join("time.txt"))
-        .ok()
-        .and_then(|t| parse_time_v(&t));
     Ok((
         Side {
             wall_s,

@@ -8,7 +8,8 @@
 //!   Peak memory is this process's VmHWM.
 //! - **ccx** runs `ccx -i job` on a copy of the same file with 2 threads everywhere unless
 //!   told (`shared/reference/calculix-facts.md`); wall time from spawn to exit, peak memory
-//!   from `/usr/bin/time -v` when present; increments and iterations from `job.sta`. With
+//!   from `/usr/bin/time -v` when present (from `/proc` just before a kill at the limit);
+//!   increments and iterations from `job.sta`. With
 //!   `--ccx-time-limit` a run that has not finished is killed at the limit; the report then
 //!   gives the step time ccx had reached and the ratio as a bound. A ccx run that ends itself
 //!   with an error (e.g. "increment size smaller than minimum") is reported as such, with the
@@ -27,7 +28,7 @@ use seatlab_fem::params::UnsymmetricSolver;
 use seatlab_fem::{Frame, Observer, SolveInfo, SolverParams};
 use seatlab_io::ccx::{DatKind, parse_dat};
 
-use super::ccx_run::{CcxEnd, CcxLaunch, launch_ccx, parse_sta, parse_time_v};
+use super::ccx_run::{CcxEnd, CcxLaunch, launch_ccx, parse_sta};
 
 /// Arguments of `seatlab bench contact`.
 #[derive(clap::Args)]
@@ -239,9 +240,7 @@ fn run_ccx(a: &ContactArgs, dir: &Path, ref_label: i64) -> anyhow::Result<(Side,
         increments: sta.increments,
         iterations: sta.iterations,
         rf3,
-        peak_mib: std::fs::read_to_string(dir.join("time.txt"))
-            .ok()
-            .and_then(|t| parse_time_v(&t)),
+        peak_mib: run.peak_mib,
     };
     Ok((side, run.end))
 }

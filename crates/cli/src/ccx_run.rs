@@ -1,6 +1,7 @@
 //! Running CalculiX `ccx` for the benchmarks (`seatlab bench ccx`, `seatlab bench contact`)
 //! and reading what it leaves behind: the converged increments of `job.sta` and the peak
-//! memory that `/usr/bin/time -v` reports.
+//! memory that `/usr/bin/time -v` reports (for a run killed at its limit, which takes
+//! `/usr/bin/time` with it, the peak read from `/proc` just before the kill).
 //!
 //! A run may be given a wall-time limit: ccx crawls on some contact decks for hours
 //! (`verification/ccx/contact/README.md`), and a benchmark that waits forever measures
@@ -40,12 +41,13 @@ pub enum CcxEnd {
     Failed(String),
 }
 
-/// A ccx run: wall time from spawn to exit (or to the kill), its log (`dir/ccx.log`) and how
-/// it ended.
+/// A ccx run: wall time from spawn to exit (or to the kill), its log (`dir/ccx.log`), how
+/// it ended and its peak memory in MiB when known.
 pub struct CcxRun {
     pub wall_s: f64,
     pub log: String,
     pub end: CcxEnd,
+    pub peak_mib: Option<f64>,
 }
 
 impl CcxRun {
@@ -67,7 +69,7 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
     let time_txt = std::path::absolute(dir.join("time.txt"))?;
     let mut cmd = if time_v.exists() {
         let mut c = Command::new(time_v);
-        c.arg("-v").arg("-o").arg(time_txt).arg(ccx);
+        c.arg("-v").arg("-o").arg(&time_txt).arg(ccx);
         c
     } else {
         Command::new(ccx)
@@ -93,16 +95,17 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
             ccx.display()
         )
     })?;
-    let (status, stopped) = loop {
+    let (status, killed_at_mib) = loop {
         if let Some(s) = child.try_wait()? {
-            break (Some(s), false);
+            break (Some(s), None);
         }
         if how.limit.is_some_and(|l| t0.elapsed() >= l) {
+            let peak = peak_rss_mib(child.id());
             // SAFETY: killpg only sends a signal to the group this function created; std has
             // no process-group kill (Child::kill reaches /usr/bin/time alone).
             unsafe { libc::killpg(child.id() as libc::pid_t, libc::SIGKILL) };
             child.wait()?;
-            break (None, true);
+            break (None, Some(peak));
         }
         let poll = Duration::from_millis(200);
         let left = how.limit.map_or(poll, |l| l.saturating_sub(t0.elapsed()));
@@ -110,7 +113,13 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let log = std::fs::read_to_string(dir.join("ccx.log"))?;
-    let end = if stopped {
+    let peak_mib = match killed_at_mib {
+        Some(peak) => peak,
+        None => std::fs::read_to_string(&time_txt)
+            .ok()
+            .and_then(|t| parse_time_v(&t)),
+    };
+    let end = if killed_at_mib.is_some() {
         CcxEnd::Stopped
     } else if !status.is_some_and(|s| s.success()) || log.contains("*ERROR") {
         let err: Vec<&str> = log
@@ -132,7 +141,31 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
     } else {
         CcxEnd::Finished
     };
-    Ok(CcxRun { wall_s, log, end })
+    Ok(CcxRun {
+        wall_s,
+        log,
+        end,
+        peak_mib,
+    })
+}
+
+/// The largest peak resident set (`VmHWM` of `/proc/PID/status`) of a process and its
+/// descendants (`/proc/PID/task/PID/children`), in MiB: under `/usr/bin/time` the process
+/// is `time` and the peak is ccx's. None when `/proc` does not tell.
+fn peak_rss_mib(pid: u32) -> Option<f64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let own = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map(|kb| kb / 1024.0);
+    let children =
+        std::fs::read_to_string(format!("/proc/{pid}/task/{pid}/children")).unwrap_or_default();
+    children
+        .split_whitespace()
+        .filter_map(|c| peak_rss_mib(c.parse().ok()?))
+        .chain(own)
+        .reduce(f64::max)
 }
 
 /// ccx's message lines as one line of a report: trimmed, blank ones dropped, joined by "; ".
@@ -216,6 +249,11 @@ mod tests {
         };
         let run = launch_ccx(&script, &dir, "job", how).unwrap();
         assert_eq!(run.end, CcxEnd::Stopped);
+        assert!(
+            run.peak_mib.is_some_and(|m| m > 0.0),
+            "the peak memory of a killed run is read before the kill: {:?}",
+            run.peak_mib
+        );
         assert!(run.wall_s < 10.0, "killed at the limit, not after sleep 30");
         let pid = std::fs::read_to_string(dir.join("pid")).unwrap();
         let status = format!("/proc/{}/status", pid.trim());
