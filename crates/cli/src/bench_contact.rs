@@ -9,8 +9,8 @@
 //! - **ccx** runs `ccx -i job` on a copy of the same file with 2 threads everywhere unless
 //!   told (`shared/reference/calculix-facts.md`); wall time from spawn to exit, peak memory
 //!   from `/usr/bin/time -v` when present (from `/proc` just before a kill at the limit);
-//!   increments and iterations from `job.sta`. With
-//!   `--ccx-time-limit` a run that has not finished is killed at the limit; the report then
+//!   increments and iterations from `job.sta`. With `--ccx-time-limit` a run that has not
+//!   finished is killed at the limit; the report then
 //!   gives the step time ccx had reached and the ratio as a bound. A ccx run that ends itself
 //!   with an error (e.g. "increment size smaller than minimum") is reported as such, with the
 //!   step time it had reached and its message: no ratio, and seatlab's side is kept.

@@ -95,7 +95,8 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
             ccx.display()
         )
     })?;
-    let (status, killed_at_mib) = loop {
+    // No status: killed at the limit, with the peak memory read just before the kill.
+    let (status, peak_at_kill) = loop {
         if let Some(s) = child.try_wait()? {
             break (Some(s), None);
         }
@@ -105,7 +106,7 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
             // no process-group kill (Child::kill reaches /usr/bin/time alone).
             unsafe { libc::killpg(child.id() as libc::pid_t, libc::SIGKILL) };
             child.wait()?;
-            break (None, Some(peak));
+            break (None, peak);
         }
         let poll = Duration::from_millis(200);
         let left = how.limit.map_or(poll, |l| l.saturating_sub(t0.elapsed()));
@@ -113,15 +114,18 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let log = std::fs::read_to_string(dir.join("ccx.log"))?;
-    let peak_mib = match killed_at_mib {
-        Some(peak) => peak,
-        None => std::fs::read_to_string(&time_txt)
-            .ok()
-            .and_then(|t| parse_time_v(&t)),
+    let Some(status) = status else {
+        return Ok(CcxRun {
+            wall_s,
+            log,
+            end: CcxEnd::Stopped,
+            peak_mib: peak_at_kill,
+        });
     };
-    let end = if killed_at_mib.is_some() {
-        CcxEnd::Stopped
-    } else if !status.is_some_and(|s| s.success()) || log.contains("*ERROR") {
+    let peak_mib = std::fs::read_to_string(&time_txt)
+        .ok()
+        .and_then(|t| parse_time_v(&t));
+    let end = if !status.success() || log.contains("*ERROR") {
         let err: Vec<&str> = log
             .lines()
             .skip_while(|l| !l.contains("*ERROR"))
@@ -133,11 +137,7 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
         } else {
             one_line(&err)
         };
-        CcxEnd::Failed(format!(
-            "({}) in {}: {said}",
-            status.map_or("killed".into(), |s| s.to_string()),
-            dir.display(),
-        ))
+        CcxEnd::Failed(format!("({status}) in {}: {said}", dir.display()))
     } else {
         CcxEnd::Finished
     };
@@ -153,12 +153,7 @@ pub fn launch_ccx(ccx: &Path, dir: &Path, job: &str, how: CcxLaunch) -> anyhow::
 /// descendants (`/proc/PID/task/PID/children`), in MiB: under `/usr/bin/time` the process
 /// is `time` and the peak is ccx's. None when `/proc` does not tell.
 fn peak_rss_mib(pid: u32) -> Option<f64> {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let own = status
-        .lines()
-        .find_map(|l| l.strip_prefix("VmHWM:"))
-        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
-        .map(|kb| kb / 1024.0);
+    let own = seatlab_fem::bench::process_peak_memory_mib(&pid.to_string());
     let children =
         std::fs::read_to_string(format!("/proc/{pid}/task/{pid}/children")).unwrap_or_default();
     children

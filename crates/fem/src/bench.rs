@@ -140,7 +140,13 @@ pub fn foam_block_model(target_dofs: usize) -> Model {
 
 /// Peak resident memory of this process in MiB (VmHWM), if the OS reports it.
 pub fn peak_memory_mib() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    process_peak_memory_mib("self")
+}
+
+/// Peak resident memory in MiB (VmHWM of `/proc/<process>/status`) of a process named as
+/// `/proc` names it: a pid, or `self`. None when the OS does not report it.
+pub fn process_peak_memory_mib(process: &str) -> Option<f64> {
+    let s = std::fs::read_to_string(format!("/proc/{process}/status")).ok()?;
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb / 1024.0)
